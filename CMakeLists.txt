@@ -1,0 +1,261 @@
+cmake_minimum_required(VERSION 3.16)
+project(human_friendly_robot)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# Warnings are errors on our own targets only (third-party headers are SYSTEM).
+set(HFR_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+
+set(HFR_CATKIN_COMPONENTS
+  roscpp nodelet pluginlib tf2 tf2_ros tf2_geometry_msgs
+  std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
+  diagnostic_msgs diagnostic_updater)
+find_package(catkin REQUIRED COMPONENTS ${HFR_CATKIN_COMPONENTS} message_generation)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Java REQUIRED COMPONENTS Development)
+include(UseJava)
+
+# LCM 1.3.1 ships pkg-config only; lcm-gen is called from here.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_program(LCM_GEN lcm-gen REQUIRED)
+find_file(LCM_JAR lcm.jar PATHS /usr/share/java REQUIRED)
+
+# Debian's split OpenCV -dev packages carry headers and libraries but no
+# OpenCVConfig.cmake (that comes with the full libopencv-dev meta package).
+find_path(OpenCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(_m core imgproc imgcodecs videoio)
+  find_library(OpenCV_${_m}_LIBRARY opencv_${_m} REQUIRED)
+  list(APPEND OpenCV_LIBS ${OpenCV_${_m}_LIBRARY})
+endforeach()
+
+################################################################################
+# ROS messages
+add_message_files(FILES
+  SensorFrame.msg PirState.msg ZoneState.msg HumanZones.msg NavigationStatus.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+################################################################################
+# LCM wire contract: C++ headers and a Java jar generated from lcm_types/*.lcm
+set(HFR_LCM_PACKAGE hfr_lcm)
+file(GLOB HFR_LCM_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lcm_types/*.lcm)
+set(HFR_LCM_INCLUDE_DIR ${CATKIN_DEVEL_PREFIX}/include)
+set(HFR_LCM_JAVA_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcm_java)
+set(HFR_LCM_JAR ${CATKIN_DEVEL_PREFIX}/share/${PROJECT_NAME}/java/hfr_lcm_types.jar)
+set(HFR_LCM_HPPS)
+set(HFR_LCM_JAVAS)
+foreach(_lcm ${HFR_LCM_FILES})
+  get_filename_component(_type ${_lcm} NAME_WE)
+  set(_hpp ${HFR_LCM_INCLUDE_DIR}/${HFR_LCM_PACKAGE}/${_type}.hpp)
+  set(_java ${HFR_LCM_JAVA_DIR}/src/${HFR_LCM_PACKAGE}/${_type}.java)
+  add_custom_command(OUTPUT ${_hpp}
+    COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${HFR_LCM_INCLUDE_DIR} ${_lcm}
+    DEPENDS ${_lcm} COMMENT "lcm-gen C++ ${_type}")
+  add_custom_command(OUTPUT ${_java}
+    COMMAND ${LCM_GEN} --java --jpath ${HFR_LCM_JAVA_DIR}/src ${_lcm}
+    DEPENDS ${_lcm} COMMENT "lcm-gen Java ${_type}")
+  list(APPEND HFR_LCM_HPPS ${_hpp})
+  list(APPEND HFR_LCM_JAVAS ${_java})
+endforeach()
+add_custom_target(hfr_lcm_cpp ALL DEPENDS ${HFR_LCM_HPPS})
+add_custom_command(OUTPUT ${HFR_LCM_JAR}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${HFR_LCM_JAVA_DIR}/classes
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${HFR_LCM_JAVA_DIR}/classes
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CATKIN_DEVEL_PREFIX}/share/${PROJECT_NAME}/java
+  COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -source 8 -target 8 -cp ${LCM_JAR}
+          -d ${HFR_LCM_JAVA_DIR}/classes ${HFR_LCM_JAVAS}
+  COMMAND ${Java_JAR_EXECUTABLE} cf ${HFR_LCM_JAR} -C ${HFR_LCM_JAVA_DIR}/classes .
+  DEPENDS ${HFR_LCM_JAVAS} COMMENT "javac + jar ${HFR_LCM_JAR}")
+add_custom_target(hfr_lcm_java ALL DEPENDS ${HFR_LCM_JAR})
+
+# Targets that include the generated headers.
+add_library(hfr_lcm_types INTERFACE)
+# Generated code is treated like a third-party header: SYSTEM, no -Werror.
+target_include_directories(hfr_lcm_types SYSTEM INTERFACE ${HFR_LCM_INCLUDE_DIR})
+target_link_libraries(hfr_lcm_types INTERFACE PkgConfig::LCM)
+# GCC 12 reports lcm-gen's getHash() as maybe-uninitialized after inlining it
+# into our code, where SYSTEM no longer shields it.
+target_compile_options(hfr_lcm_types INTERFACE -Wno-maybe-uninitialized)
+add_dependencies(hfr_lcm_types hfr_lcm_cpp)
+
+################################################################################
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES hfr_common hfr_config hfr_nodelets
+  CATKIN_DEPENDS ${HFR_CATKIN_COMPONENTS} message_runtime
+  DEPENDS EIGEN3)
+
+################################################################################
+# ROS-free core modules: one library per folder, sources globbed so that new
+# files need no CMake edit. They get no catkin include dirs or libraries; the
+# layering test enforces that their sources include no ROS headers.
+function(hfr_core_library name folder)
+  file(GLOB _src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*.cpp)
+  add_library(${name} ${_src})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_compile_options(${name} PRIVATE ${HFR_WARNINGS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set(HFR_CORE_TARGETS ${HFR_CORE_TARGETS} ${name} PARENT_SCOPE)
+endfunction()
+
+function(hfr_has_sources out folder)
+  file(GLOB _src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*.cpp)
+  if(_src)
+    set(${out} TRUE PARENT_SCOPE)
+  else()
+    set(${out} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+
+set(HFR_CORE_TARGETS)
+# common: planar vocabulary, robot description, perception contract
+hfr_core_library(hfr_common common)
+target_link_libraries(hfr_common PUBLIC Eigen3::Eigen)
+
+set(HFR_SKIP_MODULES "" CACHE STRING "TEMPORARY")
+foreach(_mod evidence control)
+  hfr_has_sources(HFR_HAVE_${_mod} ${_mod})
+  if(_mod IN_LIST HFR_SKIP_MODULES)
+    set(HFR_HAVE_${_mod} FALSE)
+  endif()
+  if(HFR_HAVE_${_mod})
+    hfr_core_library(hfr_${_mod} ${_mod})
+    target_link_libraries(hfr_${_mod} PUBLIC hfr_common)
+  endif()
+endforeach()
+
+# config: strict YAML reading and one loader per params struct (yaml-cpp here only)
+hfr_core_library(hfr_config config)
+target_link_libraries(hfr_config PUBLIC hfr_common yaml-cpp)
+foreach(_mod evidence control)
+  if(HFR_HAVE_${_mod})
+    target_link_libraries(hfr_config PUBLIC hfr_${_mod})
+  endif()
+endforeach()
+
+# bridge: LCM codec, link, watchdogs, kinematics (LCM allowed, ROS not)
+hfr_has_sources(HFR_HAVE_bridge bridge)
+if(HFR_HAVE_bridge)
+  hfr_core_library(hfr_bridge bridge)
+  target_link_libraries(hfr_bridge PUBLIC hfr_config hfr_lcm_types)
+endif()
+
+# sim: world, robot, sensors (ROS-free); OpenCV only for rendering
+hfr_has_sources(HFR_HAVE_sim sim)
+if(HFR_HAVE_sim)
+  hfr_core_library(hfr_sim sim)
+  target_include_directories(hfr_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIR})
+  target_link_libraries(hfr_sim PUBLIC hfr_config ${OpenCV_LIBS})
+endif()
+
+################################################################################
+# ROS side: conversions, parameter loading, wrappers, and all nodelet shims in
+# one library (one nodelet_plugins.xml).
+file(GLOB HFR_ROS_SRC CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/ros/*.cpp ${PROJECT_SOURCE_DIR}/src/nodelets/*.cpp)
+add_library(hfr_nodelets ${HFR_ROS_SRC})
+target_include_directories(hfr_nodelets PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(hfr_nodelets SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(hfr_nodelets PUBLIC ${HFR_CORE_TARGETS} ${catkin_LIBRARIES})
+target_compile_options(hfr_nodelets PRIVATE ${HFR_WARNINGS})
+add_dependencies(hfr_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+
+################################################################################
+# Tools: benchmarks and the scenario runner (src/tools/<name>.cpp -> <name>)
+file(GLOB HFR_TOOL_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
+foreach(_tool_src ${HFR_TOOL_SRC})
+  get_filename_component(_tool ${_tool_src} NAME_WE)
+  add_executable(${_tool} ${_tool_src})
+  target_link_libraries(${_tool} ${HFR_CORE_TARGETS})
+  target_compile_options(${_tool} PRIVATE ${HFR_WARNINGS})
+  list(APPEND HFR_TOOLS ${_tool})
+endforeach()
+
+################################################################################
+install(TARGETS ${HFR_CORE_TARGETS} hfr_nodelets ${HFR_TOOLS}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY ${HFR_LCM_INCLUDE_DIR}/${HFR_LCM_PACKAGE}/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/${HFR_LCM_PACKAGE})
+install(FILES ${HFR_LCM_JAR} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/java)
+install(DIRECTORY launch config scenarios lcm_types DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/lcm-spy scripts/netns DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+################################################################################
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES)
+
+  # Debian's catkin links gtest without main(): add gtest_main ourselves.
+  set(HFR_TEST_DEFS
+    HFR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HFR_LCM_GEN="${LCM_GEN}"
+    HFR_LCM_JAR="${HFR_LCM_JAR}")
+
+  # Unit tests: test/unit/*.cpp -> test_common; test/unit/<module>/*.cpp -> test_<module>
+  file(GLOB _unit_top CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/*.cpp)
+  catkin_add_gtest(test_common ${_unit_top})
+  target_link_libraries(test_common hfr_config gtest_main)
+  target_compile_definitions(test_common PRIVATE ${HFR_TEST_DEFS})
+  target_compile_options(test_common PRIVATE ${HFR_WARNINGS})
+  foreach(_mod evidence control bridge sim ros)
+    file(GLOB _unit_src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/${_mod}/*.cpp)
+    if(_unit_src AND NOT _mod IN_LIST HFR_SKIP_MODULES)
+      catkin_add_gtest(test_${_mod} ${_unit_src})
+      if(_mod STREQUAL "ros")
+        target_link_libraries(test_${_mod} hfr_nodelets gtest_main)
+      else()
+        target_link_libraries(test_${_mod} hfr_${_mod} hfr_config gtest_main)
+      endif()
+      target_compile_definitions(test_${_mod} PRIVATE ${HFR_TEST_DEFS})
+      target_compile_options(test_${_mod} PRIVATE ${HFR_WARNINGS})
+    endif()
+  endforeach()
+
+  # LCM tests: they send datagrams, so the test command runs them inside the
+  # private network namespace (scripts/netns); each refuses to run outside it.
+  add_executable(lcm_test_peer test/lcm/lcm_test_peer.cpp test/lcm/netns_guard.cpp)
+  target_include_directories(lcm_test_peer PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
+  target_link_libraries(lcm_test_peer hfr_lcm_types)
+  target_compile_options(lcm_test_peer PRIVATE ${HFR_WARNINGS})
+  set(HFR_SPY_PROBE_JAR ${CMAKE_CURRENT_BINARY_DIR}/spy_probe.jar)
+  add_custom_command(OUTPUT ${HFR_SPY_PROBE_JAR}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/spy_probe
+    COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -cp ${LCM_JAR} -d ${CMAKE_CURRENT_BINARY_DIR}/spy_probe
+            ${PROJECT_SOURCE_DIR}/test/lcm/SpyProbe.java
+    COMMAND ${Java_JAR_EXECUTABLE} cf ${HFR_SPY_PROBE_JAR} -C ${CMAKE_CURRENT_BINARY_DIR}/spy_probe .
+    DEPENDS ${PROJECT_SOURCE_DIR}/test/lcm/SpyProbe.java COMMENT "javac SpyProbe")
+  add_custom_target(hfr_spy_probe DEPENDS ${HFR_SPY_PROBE_JAR})
+  catkin_add_gtest(test_lcm test/lcm/test_lcm_roundtrip.cpp test/lcm/test_lcm_c99.cpp
+    test/lcm/test_lcm_spy.cpp test/lcm/netns_guard.cpp test/lcm/process.cpp)
+  target_include_directories(test_lcm PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
+  target_link_libraries(test_lcm hfr_lcm_types gtest_main)
+  target_compile_definitions(test_lcm PRIVATE ${HFR_TEST_DEFS}
+    HFR_LCM_TEST_PEER="$<TARGET_FILE:lcm_test_peer>" HFR_SPY_PROBE_JAR="${HFR_SPY_PROBE_JAR}")
+  target_compile_options(test_lcm PRIVATE ${HFR_WARNINGS})
+  add_dependencies(test_lcm lcm_test_peer hfr_lcm_java hfr_spy_probe)
+
+  # rostests: test/rostest/*.test
+  file(GLOB HFR_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*.test)
+  file(GLOB HFR_ROSTEST_NODES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/rostest/*.cpp)
+  foreach(_node_src ${HFR_ROSTEST_NODES})
+    get_filename_component(_node ${_node_src} NAME_WE)
+    add_executable(${_node} ${_node_src})
+    target_link_libraries(${_node} hfr_nodelets ${GTEST_LIBRARIES} gtest_main)
+    target_compile_options(${_node} PRIVATE ${HFR_WARNINGS})
+    add_dependencies(${_node} ${PROJECT_NAME}_generate_messages_cpp)
+    list(APPEND HFR_ROSTEST_TARGETS ${_node})
+  endforeach()
+  foreach(_t ${HFR_ROSTESTS})
+    add_rostest(${_t} DEPENDENCIES ${HFR_ROSTEST_TARGETS} hfr_nodelets)
+  endforeach()
+endif()

@@ -1,0 +1,66 @@
+/// @file geometry.h
+/// ROS-free planar vocabulary shared by every core: vectors, poses, angles.
+/// Frames follow REP 103 (x forward, y left, z up; angles counter-clockwise).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace hfr {
+
+/// A point or vector in a plane [m] (or [m/s] for velocities).
+using Vec2 = Eigen::Vector2d;
+
+constexpr double PI = 3.14159265358979323846;
+
+/// Wraps an angle into (-pi, pi] [rad]. NaN stays NaN.
+inline double wrapAngle(double angle_rad)
+{
+  if (!std::isfinite(angle_rad)) return angle_rad;
+  double a = std::remainder(angle_rad, 2.0 * PI);  // [-pi, pi]
+  if (a <= -PI) a += 2.0 * PI;
+  return a;
+}
+
+/// Signed smallest rotation from @p from_rad to @p to_rad, in (-pi, pi] [rad].
+inline double angleDiff(double to_rad, double from_rad)
+{
+  return wrapAngle(to_rad - from_rad);
+}
+
+/// A planar pose: position [m] and heading [rad] of a body frame in a parent frame.
+struct Pose2
+{
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+
+  Vec2 position() const { return Vec2(x_m, y_m); }
+
+  /// Maps a point given in this pose's frame into the parent frame [m].
+  Vec2 toParent(const Vec2& p_local) const
+  {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    return Vec2(x_m + c * p_local.x() - s * p_local.y(), y_m + s * p_local.x() + c * p_local.y());
+  }
+
+  /// Maps a point given in the parent frame into this pose's frame [m].
+  Vec2 toLocal(const Vec2& p_parent) const
+  {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    const double dx = p_parent.x() - x_m, dy = p_parent.y() - y_m;
+    return Vec2(c * dx + s * dy, -s * dx + c * dy);
+  }
+
+  /// Rotates a direction given in this frame into the parent frame.
+  Vec2 rotateToParent(const Vec2& v_local) const
+  {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    return Vec2(c * v_local.x() - s * v_local.y(), s * v_local.x() + c * v_local.y());
+  }
+
+  bool isFinite() const { return std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(yaw_rad); }
+};
+
+}  // namespace hfr
