@@ -7,6 +7,7 @@ float32[] range_m         # sonar ranges [m]; +inf = no echo (REP 117), NaN = fa
 uint8[] sonar_status      # STATUS_* per sonar
 bool[] pir_triggered      # per PIR
 uint32 mcu_status         # MCU bit flags (lcm_types/sensor_frame_t.lcm)
+bool[] pir_valid          # per PIR: false during PIR warm-up or a PIR fault; empty = all valid
 bool valid                # false: the bridge rejected the frame (fusion must not trust it)
 string invalid_reason     # why, when valid is false
 

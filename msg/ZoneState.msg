@@ -8,7 +8,8 @@ float32 m_object
 float32 m_free
 float32 m_occupied        # {human, object}
 float32 m_not_human       # {object, free}
-float32 m_unknown         # whole frame (ignorance); the other two-element sets fold in here
+float32 m_human_or_free   # {human, free}
+float32 m_unknown         # the whole frame {human, object, free}: ignorance
 float32 belief_human      # Bel({human})
 float32 plausibility_human # Pl({human})
 float32 p_human           # pignistic probability of a human, compared with the threshold

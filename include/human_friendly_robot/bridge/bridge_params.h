@@ -1,0 +1,35 @@
+/// @file bridge_params.h
+/// Every setting of the LCM bridge (private parameter `bridge`, config/bridge.yaml).
+#pragma once
+
+#include "human_friendly_robot/bridge/frame_validator.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hfr::bridge {
+
+struct BridgeParams
+{
+  /// LCM provider URL: udpm on the robot (ttl=0 keeps it on this host),
+  /// file:// to replay a log, memq:// in unit tests.
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  double frame_period_s = 0.05;        ///< the MCU's frame period (paper: 0.05 s) [s]
+  double cmd_vel_timeout_s = 0.25;     ///< no cmd_vel for this long -> zero command [s]
+  int sensor_timeout_frames = 3;       ///< no usable frame for this many periods -> zero command
+  double motor_state_timeout_s = 0.1;  ///< driver silent this long -> diagnostics ERROR [s]
+  double heartbeat_period_s = 1.0;     ///< our HEARTBEAT_HOST period [s]
+  double mcu_heartbeat_timeout_s = 3.0;///< MCU heartbeat older than this -> diagnostics WARN [s]
+  int32_t driver_timeout_ms = 300;     ///< timeout_ms sent in each motor command [ms]
+  double sonar_field_of_view_margin = 1.0; ///< Range.field_of_view = fov_rad * this (REP 117)
+  ValidatorParams validator;
+
+  /// Sensor watchdog timeout [s].
+  double sensorTimeout() const { return sensor_timeout_frames * frame_period_s; }
+
+  /// Every problem, one sentence each naming the field; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+}  // namespace hfr::bridge

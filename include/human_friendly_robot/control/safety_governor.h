@@ -1,0 +1,74 @@
+/// @file safety_governor.h
+/// Speed-and-separation monitoring (beyond the paper): the speed toward any
+/// detected human is capped so that the robot can stop before contact while
+/// the human keeps approaching, and the robot slows where zones are UNKNOWN.
+///
+/// The stopping model follows ISO/TS 15066 speed and separation monitoring
+/// with ISO 13855's human approach speed: for a robot approaching at u [m/s]
+/// with reaction time T_r, braking deceleration b and a margin C, contact is
+/// avoided when
+///   u T_r + u^2 / (2 b) + v_h (T_r + u / b) <= s - C,
+/// where s is the clearance between the robot's rim and the human and v_h the
+/// human's approach speed. The cap is the largest u that satisfies it.
+#pragma once
+
+#include "human_friendly_robot/common/perception.h"
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace hfr::control {
+
+/// Parameters of the governor.
+struct GovernorParams
+{
+  bool enabled = true;                    ///< false: no cap from humans or unknown zones
+  double human_speed_m_s = 1.6;           ///< v_h, human approach speed (ISO 13855) [m/s]
+  double reaction_time_s = 0.15;          ///< T_r: sensing frame (0.05 s) + pipeline + driver [s]
+  double braking_decel_m_s2 = 1.0;        ///< b: the robot's guaranteed braking deceleration [m/s^2]
+  double margin_m = 0.05;                 ///< C: clearance left at standstill [m]
+  bool slow_in_unknown = true;            ///< cap the speed when an UNKNOWN zone lies ahead
+  double unknown_speed_m_s = 0.25;        ///< that cap [m/s]
+  double unknown_half_angle_rad = 1.0472; ///< "ahead": zones overlapping +-this around +x [rad] (60 deg)
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+/// Which rule limited the speed.
+enum class SpeedLimitCause : uint8_t
+{
+  NONE = 0,              ///< no cap
+  HUMAN_SEPARATION = 1,  ///< a detected human (stopping distance)
+  UNKNOWN_ZONE = 2,      ///< an UNKNOWN zone ahead
+};
+
+/// The governor's verdict for one perception frame.
+struct SpeedCap
+{
+  double max_forward_m_s = std::numeric_limits<double>::infinity();  ///< cap on v [m/s], >= 0
+  SpeedLimitCause cause = SpeedLimitCause::NONE;
+};
+
+/// The largest approach speed u [m/s] toward a human at clearance
+/// @p clearance_m [m] that still lets the robot stop in time (model above).
+/// @return 0 when even standing still cannot keep the margin (or clearance is
+///         NaN); +inf for +inf clearance.
+double maxApproachSpeed(const GovernorParams& params, double clearance_m);
+
+/// Distance [m] the gap closes while the robot, approaching at @p approach_m_s,
+/// reacts and brakes to a stop and the human keeps approaching (left side of
+/// the model's inequality). Used by tests and diagnostics.
+double closingDistance(const GovernorParams& params, double approach_m_s);
+
+/// The forward-speed cap for a differential-drive robot that moves along +x of
+/// base_link: for every zone decided HUMAN with an echo, v cos(bearing) must not
+/// exceed maxApproachSpeed(); an UNKNOWN zone ahead caps v at unknown_speed_m_s.
+/// If perception.zones is empty, perception.nearest_human is used instead.
+/// @param robot_radius_m  to turn ranges from the base_link origin into clearances [m]
+/// @return no cap when disabled
+SpeedCap computeSpeedCap(const GovernorParams& params, const Perception& perception, double robot_radius_m);
+
+}  // namespace hfr::control

@@ -1,0 +1,73 @@
+/// @file stuck_detector.h
+/// Detection of the classic potential-field failures (Koren & Borenstein 1991,
+/// beyond the paper): a local minimum (no progress toward the goal) and
+/// oscillation (the turning direction flipping back and forth, e.g. in a
+/// narrow passage or in front of an obstacle straight ahead of the goal).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hfr::control {
+
+/// Parameters of stuck detection and of the escape behaviour that follows it.
+struct StuckParams
+{
+  bool enabled = true;                 ///< false: never reports stuck
+  double progress_window_s = 8.0;      ///< no-progress time that means "stuck" [s]
+  double min_progress_m = 0.15;        ///< getting this much closer to the goal counts as progress [m]
+  double oscillation_window_s = 4.0;   ///< window in which turning-direction flips are counted [s]
+  int oscillation_flips = 6;           ///< this many flips inside the window means "oscillating" (2..32)
+  double oscillation_min_omega_rad_s = 0.2;  ///< |omega| below this has no direction [rad/s]
+  bool escape_enabled = true;          ///< false: stuck stops the robot at once (STOPPED(STUCK))
+  double escape_time_s = 3.0;          ///< how long one escape manoeuvre lasts [s]
+  double escape_speed_m_s = 0.25;      ///< speed of the escape's tangential term [m/s]
+  int max_escapes = 2;                 ///< stuck again after this many escapes -> STOPPED(STUCK)
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+/// What the detector found.
+enum class StuckKind : uint8_t
+{
+  NONE = 0,
+  NO_PROGRESS = 1,   ///< local minimum: the goal distance did not shrink for progress_window_s
+  OSCILLATION = 2,   ///< turning direction flipped oscillation_flips times within oscillation_window_s
+};
+
+/// Watches the distance to the goal and the commanded turn rate. Time is an
+/// argument; a step backwards in time restarts the detector.
+class StuckDetector
+{
+public:
+  /// @param params  copied; not validated here (VpfParams::validate() does that)
+  explicit StuckDetector(const StuckParams& params = StuckParams()) : params_(params) {}
+
+  /// Starts watching afresh at @p now_s with goal distance @p d_goal_m [m].
+  void reset(double now_s, double d_goal_m);
+
+  /// Feeds one step: goal distance [m] and the turn rate commanded in this step
+  /// [rad/s]. @return the failure seen, NONE while moving well or when disabled.
+  /// The detector must be reset() after a failure was handled.
+  StuckKind update(double now_s, double d_goal_m, double omega_rad_s);
+
+  /// Turning-direction flips inside the current window.
+  int recentFlips(double now_s) const;
+
+private:
+  static constexpr int MAX_FLIPS = 32;
+
+  StuckParams params_;
+  bool started_ = false;
+  double last_s_ = 0.0;
+  double best_d_goal_m_ = 0.0;
+  double best_time_s_ = 0.0;
+  int last_sign_ = 0;
+  std::array<double, MAX_FLIPS> flip_times_s_{};
+  int flip_count_ = 0;   ///< total flips recorded (ring index = count % MAX_FLIPS)
+};
+
+}  // namespace hfr::control

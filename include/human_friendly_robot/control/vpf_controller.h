@@ -1,0 +1,158 @@
+/// @file vpf_controller.h
+/// The velocity potential field controller with human priority (paper
+/// section IV, eq. 6-11) plus the safety behaviour beyond the paper
+/// (speed-and-separation governor, stuck escape, GNRON). ROS-free: one call
+/// per perception frame, time passed in, every intermediate value returned.
+#pragma once
+
+#include "human_friendly_robot/common/geometry.h"
+#include "human_friendly_robot/common/perception.h"
+#include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/control/vpf_params.h"
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+namespace hfr::control {
+
+/// The robot as odometry reports it.
+struct RobotState
+{
+  double stamp_s = 0.0;      ///< time of the odometry sample [s]
+  Pose2 pose;                ///< base_link in odom [m, rad]
+  double v_m_s = 0.0;        ///< measured forward speed along base_link +x [m/s]
+  double omega_rad_s = 0.0;  ///< measured yaw rate [rad/s]
+};
+
+/// Navigation status (the navigation_status topic).
+enum class NavStatus : uint8_t
+{
+  IDLE = 0,          ///< no goal
+  MOVING = 1,        ///< driving toward the goal (also while escaping)
+  GOAL_REACHED = 2,  ///< inside the goal tolerance: zero command
+  STOPPED = 3,       ///< refused to move: see StopReason; zero command
+};
+
+/// Why the controller stopped.
+enum class StopReason : uint8_t
+{
+  NONE = 0,
+  STALE_INPUT = 1,           ///< odometry or perception older than max_input_age_s
+  UNTRUSTED_PERCEPTION = 2,  ///< perception.trusted false, or a zone with NaN range or bearing
+  INVALID_GOAL = 3,          ///< goal with NaN or inf
+  INVALID_STATE = 4,         ///< pose, velocity or time with NaN or inf
+  STUCK = 5,                 ///< stuck again after max_escapes escapes (or escape disabled)
+};
+
+/// Which row of eq. (11) produced V_sum.
+enum class VpfCase : uint8_t
+{
+  ATTRACTION_ONLY = 0,  ///< V_a (nothing in A0 or A1)
+  HUMAN = 1,            ///< V_a + V_reph + V_roth: a human in A0 (obstacle terms suppressed)
+  OBSTACLE = 2,         ///< V_a + V_rep + V_rot: an obstacle in A1, no human in A0
+};
+
+/// The velocity terms of one step, in base_link [m/s]. Suppressed terms are zero.
+struct VpfTerms
+{
+  Vec2 v_a = Vec2::Zero();          ///< V_a, eq. 7 (zero while escaping)
+  Vec2 v_rep = Vec2::Zero();        ///< V_rep, eq. 8 (after GNRON scaling)
+  Vec2 v_rep_human = Vec2::Zero();  ///< V_rephuman, eq. 9
+  Vec2 v_rot = Vec2::Zero();        ///< V_rot, eq. 10 (after GNRON scaling)
+  Vec2 v_rot_human = Vec2::Zero();  ///< V_roth, eq. 10 for the human
+  Vec2 v_escape = Vec2::Zero();     ///< escape term replacing V_a while escaping
+  Vec2 v_sum = Vec2::Zero();        ///< V_sum, eq. 11
+};
+
+/// The result of one step.
+struct VpfOutput
+{
+  double v_m_s = 0.0;                ///< forward speed command [m/s], >= 0
+  double omega_rad_s = 0.0;          ///< yaw rate command [rad/s]
+  NavStatus status = NavStatus::IDLE;
+  StopReason reason = StopReason::NONE;  ///< NONE unless status is STOPPED
+  VpfCase vpf_case = VpfCase::ATTRACTION_ONLY;
+  VpfTerms terms;
+  double d_goal_m = std::numeric_limits<double>::quiet_NaN();  ///< eq. 6 [m]; NaN without a usable goal
+  double human_clearance_m = std::numeric_limits<double>::infinity();     ///< nearest human in A0 [m]
+  double obstacle_clearance_m = std::numeric_limits<double>::infinity();  ///< nearest obstacle in A1 [m]
+  double gnron_scale = 1.0;          ///< factor applied to V_rep and V_rot [-]
+  SpeedCap speed_cap;                ///< governor verdict (applied to v_m_s)
+  bool escaping = false;             ///< an escape manoeuvre is running
+  StuckKind stuck = StuckKind::NONE; ///< failure detected in this step
+};
+
+/// Short upper-case names of the enums, for status messages and logs.
+const char* toString(NavStatus status);
+const char* toString(StopReason reason);
+const char* toString(VpfCase vpf_case);
+
+/// The controller. Not thread-safe; one instance per robot.
+class VpfController
+{
+public:
+  /// @throws std::invalid_argument listing every problem of params.validate(robot)
+  VpfController(const VpfParams& params, const RobotConfig& robot);
+
+  /// One control step.
+  /// @param state       odometry: pose in odom and measured velocity
+  /// @param goal_odom   goal position in odom [m]; nullopt = no goal (IDLE).
+  ///                    A different goal restarts goal and stuck bookkeeping.
+  /// @param perception  the fused perception frame (base_link)
+  /// @param now_s       time of this step [s]; the acceleration limit uses the
+  ///                    time since the previous step (first step, time going
+  ///                    backwards or a gap > max_step_gap_s: ramp from the
+  ///                    measured velocity over nominal_period_s)
+  /// @return command and diagnostics. STOPPED, GOAL_REACHED and IDLE command
+  ///         zero at once (not ramped: the driver brakes at its own limit).
+  VpfOutput step(const RobotState& state, const std::optional<Vec2>& goal_odom, const Perception& perception,
+                 double now_s);
+
+  /// Forgets every history (ramp, goal, rotation sides, stuck state).
+  void reset();
+
+  /// The validated parameters in use.
+  const VpfParams& params() const { return params_; }
+  /// The robot the controller was built for (radius, drive limits).
+  const RobotConfig& robot() const { return robot_; }
+  /// The eq. 3-5 worst case computed for the configured robot.
+  const HumanZoneModel& humanZoneModel() const { return human_zone_model_; }
+
+private:
+  struct Detection
+  {
+    bool valid = false;
+    double clearance_m = std::numeric_limits<double>::infinity();
+    double bearing_rad = 0.0;
+  };
+
+  VpfOutput stop(VpfOutput out, NavStatus status, StopReason reason, double now_s);
+  void findDetections(const Perception& perception, Detection& human, Detection& obstacle) const;
+  int freerSide(const Perception& perception) const;
+  void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
+
+  VpfParams params_;
+  RobotConfig robot_;
+  HumanZoneModel human_zone_model_;
+
+  bool has_prev_ = false;
+  double prev_time_s_ = 0.0;
+  double prev_v_m_s_ = 0.0;
+  double prev_omega_rad_s_ = 0.0;
+
+  bool has_goal_ = false;
+  Vec2 goal_ = Vec2::Zero();
+  bool goal_reached_ = false;
+  bool stuck_stopped_ = false;
+  bool was_moving_ = false;
+
+  RotationSide obstacle_side_;
+  RotationSide human_side_;
+  StuckDetector stuck_detector_;
+  int escapes_used_ = 0;
+  int escape_side_ = 0;
+  double escape_until_s_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace hfr::control

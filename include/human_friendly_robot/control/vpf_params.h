@@ -1,0 +1,82 @@
+/// @file vpf_params.h
+/// Every parameter of the VPF controller in one plain struct. In-class defaults
+/// are the single source of defaults and equal the paper's constants where the
+/// paper gives one (g_rad 0.4 m, gains 0.5 / 0.7 / 0.5, r_h 0.4 m, r_0 0.30 m).
+#pragma once
+
+#include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/control/human_zone.h"
+#include "human_friendly_robot/control/safety_governor.h"
+#include "human_friendly_robot/control/stuck_detector.h"
+#include "human_friendly_robot/control/vpf_terms.h"
+
+#include <string>
+#include <vector>
+
+namespace hfr::control {
+
+/// Velocity and acceleration limits and the mapping of V_sum to (v, omega).
+struct LimitParams
+{
+  double max_speed_m_s = 0.5;            ///< V_mr (eq. 4, 7) and the cap on v [m/s]
+  double max_accel_m_s2 = 1.0;           ///< |dv/dt| while speeding up [m/s^2] (a_mry of eq. 4)
+  double max_decel_m_s2 = 1.0;           ///< |dv/dt| while slowing down [m/s^2]
+  double max_angular_speed_rad_s = 1.5;  ///< |omega| cap [rad/s]
+  double max_angular_accel_rad_s2 = 4.0; ///< |d omega/dt| [rad/s^2]
+  double heading_gain_1_s = 2.0;         ///< omega = gain * heading error of V_sum [1/s]
+  /// dt assumed for the acceleration limit on the first step and after a time
+  /// reset, from the measured velocity [s] (the fusion period).
+  double nominal_period_s = 0.05;
+  /// A gap between steps longer than this restarts the ramp from the measured
+  /// velocity, as does time going backwards [s].
+  double max_step_gap_s = 0.5;
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+/// GNRON (Ge & Cui 2000, beyond the paper): the obstacle terms are scaled by
+/// (d_goal / influence_m)^exponent inside influence_m of the goal, so a goal
+/// next to a wall stays reachable. The human terms are never scaled.
+struct GnronParams
+{
+  bool enabled = true;         ///< false: the paper's unscaled repulsion
+  double influence_m = 1.0;    ///< scaling starts this close to the goal [m]
+  double exponent = 2.0;       ///< n of Ge & Cui [-], > 0
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+/// The whole controller configuration.
+struct VpfParams
+{
+  FieldParams field;            ///< eq. 6-11 gains and the obstacle zone A1
+  HumanZoneParams human_zone;   ///< eq. 2-5 model inputs and the human zone A0
+  LimitParams limits;           ///< speed and acceleration limits
+  GovernorParams governor;      ///< speed and separation (beyond the paper)
+  StuckParams stuck;            ///< stuck / oscillation detection and escape (beyond the paper)
+  GnronParams gnron;            ///< repulsion scaled down near the goal (beyond the paper)
+  /// Goal reached when d_goal (eq. 6) is at most this [m]. Not the paper's
+  /// g_rad, which shapes eq. 7: stopping 0.4 m short of every goal is not useful.
+  double goal_tolerance_m = 0.10;
+  /// Once reached, the goal counts as reached until d_goal exceeds
+  /// goal_tolerance_m + this (being pushed away re-activates it) [m].
+  double goal_reacquire_m = 0.10;
+  /// Odometry or perception older (or newer) than this relative to the step's
+  /// time stops the robot with STALE_INPUT [s].
+  double max_input_age_s = 0.3;
+
+  /// Every problem with the values that needs no robot; empty when valid.
+  std::vector<std::string> validate() const;
+
+  /// validate() plus the checks against the robot: the speed limit within the
+  /// drive's wheel-speed limit, and the configured human zone A0 not smaller than
+  /// the eq. 3-5 worst case for this robot (the message gives both radii).
+  std::vector<std::string> validate(const RobotConfig& robot) const;
+
+  /// The eq. 3-5 worst case for @p robot with these limits.
+  HumanZoneModel humanZoneModel(const RobotConfig& robot) const;
+};
+
+}  // namespace hfr::control

@@ -1,0 +1,103 @@
+/// @file vpf_terms.h
+/// The velocity terms of the velocity potential field, paper eq. (6)-(10), as
+/// pure functions of distances and bearings in base_link, and the memory that
+/// keeps the rotational term's turning side steady.
+#pragma once
+
+#include "human_friendly_robot/common/geometry.h"
+#include "human_friendly_robot/control/zone_shape.h"
+
+#include <string>
+#include <vector>
+
+namespace hfr::control {
+
+/// Gains and shapes of eq. (7)-(11).
+struct FieldParams
+{
+  double goal_radius_m = 0.4;           ///< g_rad, eq. 7 [m]
+  double obstacle_gain = 0.5;           ///< gain of V_rep, eq. 8 [m^2/s]
+  double human_gain = 0.7;              ///< gain of V_rephuman, eq. 9 [m^2/s]
+  double rotation_gain = 0.5;           ///< gain of V_rot, eq. 10 [m^2/s]
+  double human_rotation_gain = 0.5;     ///< gain of V_roth (eq. 10 applied to the human, eq. 11) [m^2/s]
+  /// obs_rad of eq. 8 and 10 [m]. The paper gives no value; g_rad's 0.4 m keeps
+  /// the obstacle field as local as the goal's.
+  double obstacle_decay_m = 0.4;
+  /// obs_rad of eq. 9 and V_roth [m]: the human's active radius r_h (eq. 2).
+  double human_decay_m = 0.4;
+  /// Distances below this are clamped to it in eq. 8-10, so that contact gives a
+  /// large but finite velocity [m].
+  double min_distance_m = 0.02;
+  /// A1, the obstacle zone: obstacle terms act only for detections inside it.
+  ZoneShape obstacle_zone{1.0, PI};
+  /// Turning-side hysteresis: the side of V_rot only flips when the goal lies on
+  /// the other side by more than this |sin| of the angle between obstacle and
+  /// goal directions [-], in [0, 1) (0.26 = 15 deg).
+  double rotation_hysteresis = 0.26;
+  /// The chosen side is kept for this long after the term stops acting, so a
+  /// detection flickering at the zone edge does not re-choose it [s].
+  double rotation_side_memory_s = 1.0;
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+/// d_goal, eq. 6: distance from the robot's centre to the goal [m].
+double goalDistance(const Vec2& robot_m, const Vec2& goal_m);
+
+/// |V_a|, eq. 7: 2 V_mr (1 - e^(-d_goal / g_rad)) [m/s]. Note that it tends to
+/// 2 V_mr far from the goal; the controller's speed limit V_mr clips it.
+/// @return 0 for d_goal <= 0; NaN propagates.
+double attractiveSpeed(double d_goal_m, double max_speed_m_s, double goal_radius_m);
+
+/// Magnitude of eq. 8, 9 and 10: gain / d_obs * e^(-d_obs / obs_rad) [m/s].
+/// @param d_obs_m  clearance between the robot's rim and the detection [m];
+///                 clamped below at @p min_distance_m; +inf gives 0.
+double repulsiveSpeed(double gain, double d_obs_m, double decay_m, double min_distance_m);
+
+/// V_a, eq. 7, as a vector in base_link pointing at the goal [m/s]; zero at the goal.
+/// @param goal_local_m  goal in base_link [m]
+Vec2 attractiveVelocity(const Vec2& goal_local_m, double max_speed_m_s, double goal_radius_m);
+
+/// Unit vector of a bearing in base_link.
+inline Vec2 bearingUnit(double bearing_rad) { return Vec2(std::cos(bearing_rad), std::sin(bearing_rad)); }
+
+/// Repulsive term (eq. 8 or 9): magnitude repulsiveSpeed(), pointing from the
+/// detection at @p bearing_rad straight away from it [m/s] (base_link).
+Vec2 repulsiveVelocity(double gain, double d_obs_m, double bearing_rad, double decay_m, double min_distance_m);
+
+/// Rotational term (eq. 10): magnitude repulsiveSpeed(), perpendicular to the
+/// detection's direction; @p side +1 turns the direction counter-clockwise
+/// (passing the detection on its left), -1 clockwise, 0 gives zero [m/s].
+Vec2 rotationalVelocity(double gain, double d_obs_m, double bearing_rad, double decay_m, double min_distance_m,
+                        int side);
+
+/// Signed measure of which side of the detection the goal lies: the cross
+/// product of the unit vectors toward the detection and toward the goal, in
+/// [-1, 1]; > 0 when the goal is counter-clockwise of the detection. 0 when the
+/// goal is at the robot.
+double goalSide(double bearing_rad, const Vec2& goal_local_m);
+
+/// Keeps the turning side of one rotational term (V_rot or V_roth) steady:
+/// it is chosen toward the goal's side and only flips when the goal is clearly
+/// (by the hysteresis) on the other side. Time is an argument.
+class RotationSide
+{
+public:
+  /// The side (+1 counter-clockwise, -1 clockwise) for this step.
+  /// An exact tie (goal straight behind or at the detection) picks +1.
+  /// @param now_s  time [s]; going backwards forgets the previous side
+  int select(double now_s, double bearing_rad, const Vec2& goal_local_m, double hysteresis, double memory_s);
+
+  /// The side currently held (0 when none).
+  int side() const { return side_; }
+
+  /// Forgets the side.
+  void reset() { side_ = 0; }
+
+private:
+  int side_ = 0;
+  double last_used_s_ = 0.0;
+};
+
+}  // namespace hfr::control

@@ -1,0 +1,64 @@
+/// @file fusion_ros.h
+/// ROS wrapper of the fusion core: one fusion cycle per `sensor_frame`
+/// message, published as `human_zones` and as zone markers on `visualization`.
+///
+/// Subscribed: `sensor_frame` (human_friendly_robot/SensorFrame, from the bridge).
+/// Published: `human_zones` (HumanZones), `visualization` (MarkerArray),
+/// `diagnostics` (via diagnostic_updater).
+/// Private parameters: `robot` (config/robot.yaml), `fusion` (config/fusion.yaml),
+/// `stale_timeout_s` (no frame for this long -> every zone UNKNOWN, untrusted,
+/// diagnostics ERROR; default 3 frame periods), `frame_period_s` (expected
+/// period, default the paper's 0.05 s).
+#pragma once
+
+#include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/evidence/fusion_cycle.h"
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <human_friendly_robot/SensorFrame.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+
+namespace hfr {
+
+class FusionRos
+{
+public:
+  /// Loads and validates the parameters of @p pnh; logs every problem and
+  /// throws config::ConfigError when any is found.
+  FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  void onFrame(const human_friendly_robot::SensorFrameConstPtr& msg);
+  void onStaleCheck(const ros::WallTimerEvent& event);
+  void publish(const evidence::FusionOutput& out, const std_msgs::Header& header);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  ros::NodeHandle nh_;
+  RobotConfig robot_;
+  std::unique_ptr<evidence::FusionCycle> fusion_;
+  double stale_timeout_s_ = 0.15;
+  double frame_period_s_ = 0.05;
+
+  evidence::SensorFrame frame_;       // reused: no allocation per frame
+  evidence::FusionOutput out_;
+  ros::Subscriber frame_sub_;
+  ros::Publisher zones_pub_;
+  ros::Publisher markers_pub_;
+  ros::WallTimer stale_timer_;
+  diagnostic_updater::Updater updater_;
+
+  // Counters for diagnostics (callbacks of one nodelet run one at a time).
+  ros::WallTime last_frame_wall_;
+  bool stale_ = true;
+  uint32_t last_seq_ = 0;
+  uint64_t frames_ = 0;
+  uint64_t rejected_frames_ = 0;
+  uint64_t untrusted_frames_ = 0;
+  uint64_t stale_events_ = 0;
+  std::string last_problem_;
+};
+
+}  // namespace hfr

@@ -1,0 +1,19 @@
+/// @file markers.h
+/// RViz markers of the cores' results (all in the header's frame).
+#pragma once
+
+#include "human_friendly_robot/common/perception.h"
+
+#include <std_msgs/Header.h>
+#include <visualization_msgs/MarkerArray.h>
+
+namespace hfr {
+
+/// One filled annular sector per zone (namespace "zones", id = zone index),
+/// coloured by decision: HUMAN red, OBJECT grey, FREE green, UNKNOWN yellow,
+/// with alpha growing with p_human; plus a sphere at each nearest echo
+/// (namespace "echoes"). Untrusted perception draws every zone UNKNOWN.
+void zoneMarkers(const Perception& perception, const std_msgs::Header& header,
+                 visualization_msgs::MarkerArray& markers);
+
+}  // namespace hfr

@@ -1,0 +1,15 @@
+<library path="lib/libhfr_nodelets">
+  <class name="human_friendly_robot/FusionNodelet" type="hfr::FusionNodelet" base_class_type="nodelet::Nodelet">
+    <description>
+      Dempster-Shafer fusion of sonar and PIR evidence over 8 zones, once per
+      sensor_frame; publishes human_zones, zone markers and diagnostics.
+    </description>
+  </class>
+  <class name="human_friendly_robot/BridgeNodelet" type="hfr::BridgeNodelet" base_class_type="nodelet::Nodelet">
+    <description>
+      LCM bridge to the sensor MCU and the motor driver: sensor frames to
+      sonar/PIR topics, cmd_vel to motor commands with watchdogs, encoders to
+      odom and tf.
+    </description>
+  </class>
+</library>

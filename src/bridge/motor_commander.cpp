@@ -1,0 +1,115 @@
+#include "human_friendly_robot/bridge/motor_commander.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hfr::bridge {
+
+std::string describeStopReasons(uint32_t r)
+{
+  std::string s;
+  auto add = [&](uint32_t bit, const char* text) {
+    if (r & bit) s += (s.empty() ? "" : ", ") + std::string(text);
+  };
+  add(NO_CMD_VEL, "no cmd_vel");
+  add(SENSOR_TIMEOUT, "sensor frames stopped");
+  add(MOTOR_FAULT, "motor driver fault");
+  add(INVALID_CMD_VEL, "invalid cmd_vel");
+  return s;
+}
+
+std::vector<std::string> BridgeParams::validate() const
+{
+  std::vector<std::string> e;
+  auto positive = [&](double v, const char* name) {
+    if (!(std::isfinite(v) && v > 0.0)) e.push_back(std::string(name) + " must be > 0");
+  };
+  if (lcm_url.empty()) e.push_back("lcm_url must not be empty");
+  if (lcm_url.rfind("udpm://", 0) == 0 && lcm_url.find("ttl=0") == std::string::npos)
+    e.push_back("lcm_url: a udpm URL must carry ttl=0 so that nothing leaves this host (got '" + lcm_url + "')");
+  positive(frame_period_s, "frame_period_s");
+  positive(cmd_vel_timeout_s, "cmd_vel_timeout_s");
+  positive(motor_state_timeout_s, "motor_state_timeout_s");
+  positive(heartbeat_period_s, "heartbeat_period_s");
+  positive(mcu_heartbeat_timeout_s, "mcu_heartbeat_timeout_s");
+  positive(sonar_field_of_view_margin, "sonar_field_of_view_margin");
+  if (sensor_timeout_frames < 1) e.push_back("sensor_timeout_frames must be >= 1");
+  if (driver_timeout_ms < 1) e.push_back("driver_timeout_ms must be >= 1");
+  for (const auto& p : validator.validate()) e.push_back("validator." + p);
+  return e;
+}
+
+MotorCommander::MotorCommander(const RobotConfig& robot, const BridgeParams& params)
+  : drive_(robot.drive), params_(params), cmd_watchdog_(params.cmd_vel_timeout_s),
+    sensor_watchdog_(params.sensorTimeout())
+{
+  const std::vector<std::string> problems = params.validate();
+  if (!problems.empty()) throw std::invalid_argument("MotorCommander: " + problems.front());
+}
+
+bool MotorCommander::setTwist(const BodyTwist& twist, double now_s)
+{
+  if (!std::isfinite(twist.v_m_s) || !std::isfinite(twist.omega_rad_s))
+  {
+    twist_valid_ = false;
+    ++invalid_cmd_vels_;
+    return false;
+  }
+  twist_ = twist;
+  twist_valid_ = true;
+  cmd_watchdog_.kick(now_s);
+  return true;
+}
+
+void MotorCommander::sensorFrame(int32_t seq, double now_s)
+{
+  last_sensor_seq_ = seq;
+  sensor_watchdog_.kick(now_s);
+}
+
+void MotorCommander::motorState(const MotorState& state, double)
+{
+  // A command timeout reported by the driver is our own silence, not a fault.
+  const int32_t faults = state.fault_flags & ~motor_fault::COMMAND_TIMEOUT;
+  if (faults && !motor_faults_) ++fault_stops_;
+  motor_faults_ = faults;
+}
+
+uint32_t MotorCommander::stopReasons(double now_s)
+{
+  uint32_t r = 0;
+  if (cmd_watchdog_.poll(now_s)) r |= NO_CMD_VEL;
+  if (sensor_watchdog_.poll(now_s)) r |= SENSOR_TIMEOUT;
+  if (motor_faults_) r |= MOTOR_FAULT;
+  if (!twist_valid_ && cmd_watchdog_.everKicked()) r |= INVALID_CMD_VEL;
+  return r;
+}
+
+MotorCommand MotorCommander::next(double now_s, int64_t utime)
+{
+  MotorCommand c;
+  c.utime = utime;
+  c.seq = ++seq_;
+  c.sensor_seq = last_sensor_seq_;
+  c.timeout_ms = params_.driver_timeout_ms;
+  WheelSpeeds target;  // zero unless driving is allowed
+  const bool stop = stopReasons(now_s) != 0;
+  if (!stop) target = drive_.toWheels(twist_);
+  // Stopping is not rate limited: a watchdog stop must be immediate, and
+  // the driver's own deceleration handles the wheels.
+  // The acceleration reference is the last command; after a long silence the
+  // wheels are assumed to have followed it for at most two frame periods.
+  const double dt_s = has_last_command_ ? std::min(now_s - last_command_s_, 2.0 * params_.frame_period_s)
+                                        : params_.frame_period_s;
+  const WheelSpeeds w = stop ? WheelSpeeds{} : drive_.limit(target, last_wheels_, dt_s);
+  last_wheels_ = w;
+  last_command_s_ = now_s;
+  has_last_command_ = true;
+  c.left_rad_s = w.left_rad_s;
+  c.right_rad_s = w.right_rad_s;
+  c.enable = !stop;
+  return c;
+}
+
+}  // namespace hfr::bridge

@@ -1,0 +1,112 @@
+#include "human_friendly_robot/config/vpf_params_yaml.h"
+
+namespace hfr::config {
+
+namespace {
+
+void readShape(YamlReader& r, control::ZoneShape& s)
+{
+  r.get("radius_m", s.radius_m);
+  r.get("half_angle_rad", s.half_angle_rad);
+  r.finish();
+}
+
+void readKeys(YamlReader& r, control::VpfParams& p)
+{
+  r.get("goal_tolerance_m", p.goal_tolerance_m);
+  r.get("goal_reacquire_m", p.goal_reacquire_m);
+  r.get("max_input_age_s", p.max_input_age_s);
+
+  YamlReader f = r.child("field");
+  f.get("goal_radius_m", p.field.goal_radius_m);
+  f.get("obstacle_gain", p.field.obstacle_gain);
+  f.get("human_gain", p.field.human_gain);
+  f.get("rotation_gain", p.field.rotation_gain);
+  f.get("human_rotation_gain", p.field.human_rotation_gain);
+  f.get("obstacle_decay_m", p.field.obstacle_decay_m);
+  f.get("human_decay_m", p.field.human_decay_m);
+  f.get("min_distance_m", p.field.min_distance_m);
+  f.get("rotation_hysteresis", p.field.rotation_hysteresis);
+  f.get("rotation_side_memory_s", p.field.rotation_side_memory_s);
+  YamlReader a1 = f.child("obstacle_zone");
+  readShape(a1, p.field.obstacle_zone);
+  f.finish();
+
+  YamlReader h = r.child("human_zone");
+  h.get("human_active_radius_m", p.human_zone.human_active_radius_m);
+  h.get("human_speed_m_s", p.human_zone.human_speed_m_s);
+  h.get("reaction_time_s", p.human_zone.reaction_time_s);
+  YamlReader a0 = h.child("zone");
+  readShape(a0, p.human_zone.zone);
+  h.finish();
+
+  YamlReader l = r.child("limits");
+  l.get("max_speed_m_s", p.limits.max_speed_m_s);
+  l.get("max_accel_m_s2", p.limits.max_accel_m_s2);
+  l.get("max_decel_m_s2", p.limits.max_decel_m_s2);
+  l.get("max_angular_speed_rad_s", p.limits.max_angular_speed_rad_s);
+  l.get("max_angular_accel_rad_s2", p.limits.max_angular_accel_rad_s2);
+  l.get("heading_gain_1_s", p.limits.heading_gain_1_s);
+  l.get("nominal_period_s", p.limits.nominal_period_s);
+  l.get("max_step_gap_s", p.limits.max_step_gap_s);
+  l.finish();
+
+  YamlReader g = r.child("governor");
+  g.get("enabled", p.governor.enabled);
+  g.get("human_speed_m_s", p.governor.human_speed_m_s);
+  g.get("reaction_time_s", p.governor.reaction_time_s);
+  g.get("braking_decel_m_s2", p.governor.braking_decel_m_s2);
+  g.get("margin_m", p.governor.margin_m);
+  g.get("slow_in_unknown", p.governor.slow_in_unknown);
+  g.get("unknown_speed_m_s", p.governor.unknown_speed_m_s);
+  g.get("unknown_half_angle_rad", p.governor.unknown_half_angle_rad);
+  g.finish();
+
+  YamlReader s = r.child("stuck");
+  s.get("enabled", p.stuck.enabled);
+  s.get("progress_window_s", p.stuck.progress_window_s);
+  s.get("min_progress_m", p.stuck.min_progress_m);
+  s.get("oscillation_window_s", p.stuck.oscillation_window_s);
+  s.get("oscillation_flips", p.stuck.oscillation_flips);
+  s.get("oscillation_min_omega_rad_s", p.stuck.oscillation_min_omega_rad_s);
+  s.get("escape_enabled", p.stuck.escape_enabled);
+  s.get("escape_time_s", p.stuck.escape_time_s);
+  s.get("escape_speed_m_s", p.stuck.escape_speed_m_s);
+  s.get("max_escapes", p.stuck.max_escapes);
+  s.finish();
+
+  YamlReader n = r.child("gnron");
+  n.get("enabled", p.gnron.enabled);
+  n.get("influence_m", p.gnron.influence_m);
+  n.get("exponent", p.gnron.exponent);
+  n.finish();
+
+  r.finish();
+}
+
+}  // namespace
+
+void read(YamlReader& r, control::VpfParams& p)
+{
+  readKeys(r, p);
+  for (const std::string& problem : p.validate()) r.errors().add(r.path(), problem);
+}
+
+void read(YamlReader& r, control::VpfParams& p, const RobotConfig& robot)
+{
+  readKeys(r, p);
+  for (const std::string& problem : p.validate(robot)) r.errors().add(r.path(), problem);
+}
+
+control::VpfParams loadVpfParams(const YAML::Node& root, const std::string& source, const RobotConfig& robot)
+{
+  ReadErrors errors{source, {}};
+  control::VpfParams p;
+  YamlReader top(root, "", errors);
+  YamlReader r = top.child("vpf");
+  read(r, p, robot);
+  if (!errors.empty()) throw ConfigError(errors.items);
+  return p;
+}
+
+}  // namespace hfr::config

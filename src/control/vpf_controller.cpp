@@ -1,0 +1,347 @@
+#include "human_friendly_robot/control/vpf_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hfr::control {
+
+namespace {
+
+constexpr double INF = std::numeric_limits<double>::infinity();
+// Two goals closer than this are the same goal [m].
+constexpr double SAME_GOAL_M = 1e-9;
+// |V_sum| below this has no direction: do not turn [m/s].
+constexpr double MIN_DIRECTION_M_S = 1e-9;
+
+double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+// One acceleration-limited step from prev toward target: speeding up (growing
+// magnitude, same sign) is limited by up * dt, everything else by down * dt.
+double ramp(double target, double prev, double up, double down, double dt)
+{
+  const bool speeding_up = std::fabs(target) > std::fabs(prev) && target * prev >= 0.0;
+  const double max_change = (speeding_up ? up : down) * dt;
+  return prev + clamp(target - prev, -max_change, max_change);
+}
+
+bool zoneValuesValid(const ZoneReport& z) { return !std::isnan(z.range_m) && std::isfinite(z.bearing_rad); }
+
+bool nearestValid(const Nearest& n) { return !n.valid || (!std::isnan(n.range_m) && std::isfinite(n.bearing_rad)); }
+
+}  // namespace
+
+const char* toString(NavStatus status)
+{
+  switch (status)
+  {
+    case NavStatus::IDLE: return "IDLE";
+    case NavStatus::MOVING: return "MOVING";
+    case NavStatus::GOAL_REACHED: return "GOAL_REACHED";
+    case NavStatus::STOPPED: return "STOPPED";
+  }
+  return "UNKNOWN";
+}
+
+const char* toString(StopReason reason)
+{
+  switch (reason)
+  {
+    case StopReason::NONE: return "NONE";
+    case StopReason::STALE_INPUT: return "STALE_INPUT";
+    case StopReason::UNTRUSTED_PERCEPTION: return "UNTRUSTED_PERCEPTION";
+    case StopReason::INVALID_GOAL: return "INVALID_GOAL";
+    case StopReason::INVALID_STATE: return "INVALID_STATE";
+    case StopReason::STUCK: return "STUCK";
+  }
+  return "UNKNOWN";
+}
+
+const char* toString(VpfCase vpf_case)
+{
+  switch (vpf_case)
+  {
+    case VpfCase::ATTRACTION_ONLY: return "ATTRACTION_ONLY";
+    case VpfCase::HUMAN: return "HUMAN";
+    case VpfCase::OBSTACLE: return "OBSTACLE";
+  }
+  return "UNKNOWN";
+}
+
+VpfController::VpfController(const VpfParams& params, const RobotConfig& robot)
+  : params_(params), robot_(robot), stuck_detector_(params.stuck)
+{
+  const std::vector<std::string> problems = params_.validate(robot_);
+  if (!problems.empty())
+  {
+    std::string what = "invalid VpfParams:";
+    for (const std::string& p : problems) what += "\n  " + p;
+    throw std::invalid_argument(what);
+  }
+  human_zone_model_ = params_.humanZoneModel(robot_);
+}
+
+void VpfController::reset()
+{
+  has_prev_ = false;
+  prev_time_s_ = 0.0;
+  prev_v_m_s_ = 0.0;
+  prev_omega_rad_s_ = 0.0;
+  has_goal_ = false;
+  goal_reached_ = false;
+  stuck_stopped_ = false;
+  was_moving_ = false;
+  obstacle_side_.reset();
+  human_side_.reset();
+  escapes_used_ = 0;
+  escape_side_ = 0;
+  escape_until_s_ = -INF;
+}
+
+VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason, double now_s)
+{
+  out.v_m_s = 0.0;
+  out.omega_rad_s = 0.0;
+  out.status = status;
+  out.reason = reason;
+  // A stop restarts the ramp from zero and pauses stuck detection (standing
+  // still while stopped is not a local minimum) and any escape.
+  was_moving_ = false;
+  escape_until_s_ = -INF;
+  prev_v_m_s_ = 0.0;
+  prev_omega_rad_s_ = 0.0;
+  has_prev_ = std::isfinite(now_s);
+  if (has_prev_) prev_time_s_ = now_s;
+  return out;
+}
+
+void VpfController::findDetections(const Perception& perception, Detection& human, Detection& obstacle) const
+{
+  const ZoneShape& a0 = params_.human_zone.zone;      // A0
+  const ZoneShape& a1 = params_.field.obstacle_zone;  // A1
+  const double r = robot_.radius_m;
+
+  auto consider = [&](ZoneClass decision, double range_m, double bearing_rad) {
+    if (!(range_m < INF)) return;  // no echo
+    const double clearance = range_m - r;  // d_obs of eq. 8-10: from the robot's rim
+    if (decision == ZoneClass::HUMAN && a0.contains(clearance, bearing_rad))
+    {
+      if (clearance < human.clearance_m) human = Detection{true, clearance, bearing_rad};
+      return;
+    }
+    if (decision == ZoneClass::FREE) return;
+    // OBJECT, UNKNOWN with an echo, and a human outside A0 are obstacles for eq. 11.
+    if (a1.contains(clearance, bearing_rad) && clearance < obstacle.clearance_m)
+      obstacle = Detection{true, clearance, bearing_rad};
+  };
+
+  if (perception.zones.empty())
+  {
+    if (perception.nearest_human.valid)
+      consider(ZoneClass::HUMAN, perception.nearest_human.range_m, perception.nearest_human.bearing_rad);
+    if (perception.nearest_obstacle.valid)
+      consider(ZoneClass::OBJECT, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad);
+    return;
+  }
+  for (const ZoneReport& z : perception.zones) consider(z.decision, z.range_m, z.bearing_rad);
+}
+
+int VpfController::freerSide(const Perception& perception) const
+{
+  double left = INF, right = INF;
+  for (const ZoneReport& z : perception.zones)
+  {
+    if (!(z.range_m < INF) || z.decision == ZoneClass::FREE) continue;
+    const double b = wrapAngle(z.bearing_rad);
+    if (b > 0.0) left = std::min(left, z.range_m);
+    if (b < 0.0) right = std::min(right, z.range_m);
+  }
+  return left >= right ? 1 : -1;
+}
+
+void VpfController::limitCommand(const RobotState& state, double now_s, double& v, double& omega)
+{
+  const LimitParams& l = params_.limits;
+  double prev_v = prev_v_m_s_, prev_omega = prev_omega_rad_s_;
+  double dt = now_s - prev_time_s_;
+  if (!has_prev_ || dt < 0.0 || dt > l.max_step_gap_s)
+  {
+    // No usable previous command: ramp from what the wheels are doing now.
+    prev_v = state.v_m_s;
+    prev_omega = state.omega_rad_s;
+    dt = l.nominal_period_s;
+  }
+  v = ramp(v, prev_v, l.max_accel_m_s2, l.max_decel_m_s2, dt);
+  omega = ramp(omega, prev_omega, l.max_angular_accel_rad_s2, l.max_angular_accel_rad_s2, dt);
+  v = clamp(v, 0.0, l.max_speed_m_s);
+  omega = clamp(omega, -l.max_angular_speed_rad_s, l.max_angular_speed_rad_s);
+}
+
+VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>& goal_odom,
+                              const Perception& perception, double now_s)
+{
+  VpfOutput out;
+  if (!std::isfinite(now_s)) return stop(out, NavStatus::STOPPED, StopReason::INVALID_STATE, now_s);
+  if (has_prev_ && now_s < prev_time_s_)
+  {
+    // Time went backwards (replay, clock reset): no history is trustworthy.
+    obstacle_side_.reset();
+    human_side_.reset();
+    escape_until_s_ = -INF;
+    was_moving_ = false;
+  }
+
+  if (!goal_odom)
+  {
+    has_goal_ = false;
+    goal_reached_ = false;
+    stuck_stopped_ = false;
+    return stop(out, NavStatus::IDLE, StopReason::NONE, now_s);
+  }
+  const Vec2 goal = *goal_odom;
+  if (!goal.allFinite())
+  {
+    has_goal_ = false;  // a refused goal also cancels the previous one
+    return stop(out, NavStatus::STOPPED, StopReason::INVALID_GOAL, now_s);
+  }
+  if (!state.pose.isFinite() || !std::isfinite(state.v_m_s) || !std::isfinite(state.omega_rad_s) ||
+      !std::isfinite(state.stamp_s))
+    return stop(out, NavStatus::STOPPED, StopReason::INVALID_STATE, now_s);
+
+  if (!has_goal_ || (goal - goal_).norm() > SAME_GOAL_M)
+  {
+    has_goal_ = true;
+    goal_ = goal;
+    goal_reached_ = false;
+    stuck_stopped_ = false;
+    escapes_used_ = 0;
+    escape_until_s_ = -INF;
+    was_moving_ = false;
+  }
+
+  const double age = params_.max_input_age_s;
+  if (std::fabs(now_s - state.stamp_s) > age || !(std::fabs(now_s - perception.stamp_s) <= age))
+    return stop(out, NavStatus::STOPPED, StopReason::STALE_INPUT, now_s);
+  bool perception_ok = perception.trusted && nearestValid(perception.nearest_human) &&
+                       nearestValid(perception.nearest_obstacle);
+  for (const ZoneReport& z : perception.zones) perception_ok = perception_ok && zoneValuesValid(z);
+  if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
+  if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
+
+  const Vec2 goal_local = state.pose.toLocal(goal);
+  const double d_goal = goalDistance(state.pose.position(), goal);  // d_goal, eq. 6
+  out.d_goal_m = d_goal;
+  if (d_goal <= params_.goal_tolerance_m ||
+      (goal_reached_ && d_goal <= params_.goal_tolerance_m + params_.goal_reacquire_m))
+  {
+    goal_reached_ = true;
+    return stop(out, NavStatus::GOAL_REACHED, StopReason::NONE, now_s);
+  }
+  goal_reached_ = false;
+
+  // Eq. 11: which row applies.
+  Detection human, obstacle;
+  findDetections(perception, human, obstacle);
+  out.human_clearance_m = human.clearance_m;
+  out.obstacle_clearance_m = obstacle.clearance_m;
+  const FieldParams& f = params_.field;
+  const double v_mr = params_.limits.max_speed_m_s;  // V_mr, eq. 7
+
+  VpfTerms& t = out.terms;
+  t.v_a = attractiveVelocity(goal_local, v_mr, f.goal_radius_m);  // V_a, eq. 7
+  if (human.valid)
+  {
+    // A human in A0: human terms only, obstacle terms suppressed, even at the
+    // risk of touching the obstacle (the paper's extreme case).
+    out.vpf_case = VpfCase::HUMAN;
+    const int side = human_side_.select(now_s, human.bearing_rad, goal_local, f.rotation_hysteresis,
+                                        f.rotation_side_memory_s);
+    t.v_rep_human = repulsiveVelocity(f.human_gain, human.clearance_m, human.bearing_rad, f.human_decay_m,
+                                      f.min_distance_m);  // V_rephuman, eq. 9
+    t.v_rot_human = rotationalVelocity(f.human_rotation_gain, human.clearance_m, human.bearing_rad,
+                                       f.human_decay_m, f.min_distance_m, side);  // V_roth, eq. 10
+  }
+  else if (obstacle.valid)
+  {
+    out.vpf_case = VpfCase::OBSTACLE;
+    if (params_.gnron.enabled && d_goal < params_.gnron.influence_m)
+      out.gnron_scale = std::pow(d_goal / params_.gnron.influence_m, params_.gnron.exponent);  // Ge & Cui 2000
+    const int side = obstacle_side_.select(now_s, obstacle.bearing_rad, goal_local, f.rotation_hysteresis,
+                                           f.rotation_side_memory_s);
+    t.v_rep = out.gnron_scale * repulsiveVelocity(f.obstacle_gain, obstacle.clearance_m, obstacle.bearing_rad,
+                                                  f.obstacle_decay_m, f.min_distance_m);  // V_rep, eq. 8
+    t.v_rot = out.gnron_scale * rotationalVelocity(f.rotation_gain, obstacle.clearance_m, obstacle.bearing_rad,
+                                                   f.obstacle_decay_m, f.min_distance_m, side);  // V_rot, eq. 10
+  }
+
+  // Escape (beyond the paper): the attraction that led into the trap is
+  // replaced by motion along the nearest obstacle (or across the goal line).
+  const StuckParams& sp = params_.stuck;
+  out.escaping = now_s < escape_until_s_;
+  if (!out.escaping && escape_until_s_ > -INF)
+  {
+    escape_until_s_ = -INF;
+    stuck_detector_.reset(now_s, d_goal);  // judge progress afresh after the manoeuvre
+  }
+  if (out.escaping)
+  {
+    const Vec2 away_dir = obstacle.valid ? bearingUnit(obstacle.bearing_rad) : goal_local.normalized();
+    const Vec2 tangent = escape_side_ > 0 ? Vec2(-away_dir.y(), away_dir.x()) : Vec2(away_dir.y(), -away_dir.x());
+    t.v_escape = sp.escape_speed_m_s * tangent;
+    t.v_a = Vec2::Zero();
+  }
+  t.v_sum = t.v_a + t.v_rep + t.v_rep_human + t.v_rot + t.v_rot_human + t.v_escape;  // V_sum, eq. 11
+
+  // V_sum -> differential drive: drive along it when it points ahead, turn toward it.
+  const double speed = t.v_sum.norm();
+  const double heading = std::atan2(t.v_sum.y(), t.v_sum.x());
+  double v = std::cos(heading) > 0.0 ? std::min(speed * std::cos(heading), v_mr) : 0.0;
+  double omega = speed > MIN_DIRECTION_M_S ? params_.limits.heading_gain_1_s * heading : 0.0;
+  limitCommand(state, now_s, v, omega);
+
+  // The governor is applied after the ramp: safety caps override smoothness.
+  out.speed_cap = computeSpeedCap(params_.governor, perception, robot_.radius_m);
+  v = std::min(v, out.speed_cap.max_forward_m_s);
+
+  // Wheel-speed limit: scale v and omega together so the path's curvature is kept.
+  const DriveConfig& d = robot_.drive;
+  const double half_track = 0.5 * d.wheel_separation_m;
+  const double wheel_rad_s = (std::fabs(v) + std::fabs(omega) * half_track) / d.wheel_radius_m;
+  if (wheel_rad_s > d.max_wheel_speed_rad_s)
+  {
+    const double k = d.max_wheel_speed_rad_s / wheel_rad_s;
+    v *= k;
+    omega *= k;
+  }
+
+  // Stuck detection sees the final command; an escape starts on the next step.
+  if (sp.enabled && !out.escaping)
+  {
+    if (!was_moving_) stuck_detector_.reset(now_s, d_goal);
+    out.stuck = stuck_detector_.update(now_s, d_goal, omega);
+    if (out.stuck != StuckKind::NONE)
+    {
+      if (!sp.escape_enabled || escapes_used_ >= sp.max_escapes)
+      {
+        stuck_stopped_ = true;
+        return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
+      }
+      ++escapes_used_;
+      // First escape toward the freer side, later ones alternate.
+      escape_side_ = (escapes_used_ == 1) ? freerSide(perception) : -escape_side_;
+      escape_until_s_ = now_s + sp.escape_time_s;
+    }
+  }
+
+  out.v_m_s = v;
+  out.omega_rad_s = omega;
+  out.status = NavStatus::MOVING;
+  was_moving_ = true;
+  has_prev_ = true;
+  prev_time_s_ = now_s;
+  prev_v_m_s_ = v;
+  prev_omega_rad_s_ = omega;
+  return out;
+}
+
+}  // namespace hfr::control

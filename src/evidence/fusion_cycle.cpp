@@ -1,0 +1,366 @@
+#include "human_friendly_robot/evidence/fusion_cycle.h"
+
+#include "human_friendly_robot/evidence/combination.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace hfr::evidence {
+
+namespace {
+
+std::vector<ZoneSensors> buildSensors(const FusionParams& params, const RobotConfig& robot)
+{
+  std::vector<ZoneSensors> out(params.zones.size());
+  for (std::size_t z = 0; z < params.zones.size(); ++z)
+  {
+    for (std::size_t i = 0; i < robot.sonars.size(); ++i)
+    {
+      const SonarFootprint f = sonarFootprint(robot.sonars[i], static_cast<int>(i), params.zones[z]);
+      if (f.coverage > 0.0) out[z].sonars.push_back(f);
+    }
+    for (std::size_t j = 0; j < robot.pirs.size(); ++j)
+    {
+      const PirFootprint f = pirFootprint(robot.pirs[j], static_cast<int>(j), params.zones[z]);
+      if (f.coverage > 0.0) out[z].pirs.push_back(f);
+    }
+  }
+  return out;
+}
+
+void fillBelief(const MassFunction& m, double conflict, ZoneReport& r)
+{
+  r.p_human = m.pignistic(HUMAN);  // paper step 4: probability of a human in the zone
+  r.belief_human = m.belief(HUMAN);
+  r.plausibility_human = m.plausibility(HUMAN);
+  r.conflict = conflict;
+}
+
+void copyGeometry(const ZoneGeometry& g, ZoneReport& r)
+{
+  r.bearing_min_rad = g.bearing_min_rad;
+  r.bearing_max_rad = g.bearing_max_rad;
+  r.range_min_m = g.range_min_m;
+  r.range_max_m = g.range_max_m;
+}
+
+/// Keeps the nearer of @p n and the zone's reported thing. A zone without an
+/// echo (the decision came from PIR or memory) is placed at its inner edge
+/// and centre bearing: the nearest the thing could be.
+void keepNearest(const ZoneReport& r, const ZoneGeometry& g, Nearest& n)
+{
+  const bool echo = std::isfinite(r.range_m);
+  const double range = echo ? r.range_m : g.range_min_m;
+  if (n.valid && n.range_m <= range) return;
+  n.valid = true;
+  n.range_m = range;
+  n.bearing_rad = echo ? r.bearing_rad : g.centerRad();
+}
+
+/// Reliability of a frame's evidence for the memory, from its conflict K:
+/// 1 without conflict, falling linearly to 0 at the decision's conflict
+/// threshold. Repeated Dempster combination amplifies whichever side of a
+/// persistent contradiction is stronger (a heat source would pile up into a
+/// confident human); a frame contradictory enough to be undecidable on its
+/// own is therefore no evidence at all, and the memory decays to ignorance.
+double conflictReliability(double conflict, double threshold)
+{
+  if (threshold <= 0.0) return conflict > 0.0 ? 0.0 : 1.0;
+  const double r = 1.0 - conflict / threshold;
+  return r > 0.0 ? r : 0.0;
+}
+
+}  // namespace
+
+std::vector<std::string> FrameDiagnostics::describe() const
+{
+  std::vector<std::string> s;
+  if (bad_stamp) s.push_back("sensor frame stamp is not finite; frame rejected");
+  if (wrong_sonar_count) s.push_back("sensor frame has the wrong number of sonar readings or flags; frame rejected");
+  if (wrong_pir_count) s.push_back("sensor frame has the wrong number of PIR flags; frame rejected");
+  if (memory_reset) s.push_back("sensor frame stamp went backwards; temporal memory cleared");
+  for (int i = 0; i < 32; ++i)
+    if (sonar_fault_mask & (1u << i)) s.push_back("sonar " + std::to_string(i) + " reading is invalid (fault, NaN or negative)");
+  for (int j = 0; j < 32; ++j)
+    if (pir_fault_mask & (1u << j)) s.push_back("PIR " + std::to_string(j) + " is flagged invalid");
+  if (total_conflict_zones > 0)
+    s.push_back(std::to_string(total_conflict_zones) + " zone(s) with totally conflicting sensors (K = 1)");
+  if (untrusted_zones > 0) s.push_back(std::to_string(untrusted_zones) + " zone(s) untrusted and marked unknown");
+  return s;
+}
+
+FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
+  : params_(std::move(params)), robot_(std::move(robot))
+{
+  const std::vector<std::string> p = problems(params_, robot_);
+  if (!p.empty())
+  {
+    std::string what = "invalid fusion configuration:";
+    for (const std::string& s : p) what += "\n  " + s;
+    throw std::invalid_argument(what);
+  }
+  zone_sensors_ = buildSensors(params_, robot_);
+  memory_.resize(params_.zones.size());
+  readings_.resize(robot_.sonars.size());
+  pir_ok_.resize(robot_.pirs.size());
+  zone_has_echo_.resize(params_.zones.size());
+  pir_explained_.resize(robot_.pirs.size());
+  sources_.reserve(robot_.sonars.size() + robot_.pirs.size());
+}
+
+std::vector<std::string> FusionCycle::problems(const FusionParams& params, const RobotConfig& robot)
+{
+  std::vector<std::string> e = params.validate();
+  for (const std::string& s : robot.validate()) e.push_back("robot: " + s);
+  if (!e.empty()) return e;  // footprints of invalid geometry would be meaningless
+  const std::vector<ZoneSensors> sensors = buildSensors(params, robot);
+  for (std::size_t z = 0; z < sensors.size(); ++z)
+  {
+    // A zone without a sonar could never be free or occupied, one without a
+    // PIR never human: both are configuration mistakes, not run-time states.
+    if (sensors[z].sonars.empty()) e.push_back("zones[" + std::to_string(z) + "] is not seen by any sonar");
+    if (sensors[z].pirs.empty()) e.push_back("zones[" + std::to_string(z) + "] is not seen by any PIR");
+  }
+  return e;
+}
+
+void FusionCycle::reset()
+{
+  for (ZoneMemory& m : memory_) m = ZoneMemory{};
+  has_last_stamp_ = false;
+  last_stamp_s_ = 0.0;
+}
+
+FusionOutput FusionCycle::fuse(const SensorFrame& frame)
+{
+  FusionOutput out;
+  fuse(frame, out);
+  return out;
+}
+
+void FusionCycle::markBlind(double stamp_s, uint32_t seq, FusionOutput& out) const
+{
+  out.perception.stamp_s = stamp_s;
+  out.perception.sensor_seq = seq;
+  out.perception.zones.resize(params_.zones.size());
+  out.perception.nearest_human = Nearest{};
+  out.perception.nearest_obstacle = Nearest{};
+  out.zones.resize(params_.zones.size());
+  out.diagnostics = FrameDiagnostics{};
+  rejectFrame(out);
+}
+
+void FusionCycle::rejectFrame(FusionOutput& out) const
+{
+  const MassFunction vacuous;
+  for (std::size_t z = 0; z < params_.zones.size(); ++z)
+  {
+    ZoneReport& r = out.perception.zones[z];
+    r = ZoneReport{};
+    copyGeometry(params_.zones[z], r);
+    fillBelief(vacuous, 0.0, r);
+    r.decision = ZoneClass::UNKNOWN;
+    out.zones[z] = ZoneEvidence{};
+  }
+  out.diagnostics.untrusted_zones = static_cast<int>(params_.zones.size());
+  out.perception.trusted = false;
+}
+
+ZoneClass FusionCycle::decide(const ZoneEvidence& z) const
+{
+  const DecisionParams& d = params_.decision;
+  if (!z.trusted) return ZoneClass::UNKNOWN;
+  // Contradicting sensors (typically a triggered PIR against a sonar that sees
+  // the zone free: a heat source) are never a confident answer.
+  if (z.frame_conflict >= d.conflict_threshold) return ZoneClass::UNKNOWN;
+  const MassFunction& m = z.mass;
+  if (m.pignistic(HUMAN) >= d.human_threshold) return ZoneClass::HUMAN;  // paper step 5
+  if (m.belief(OCCUPIED) >= d.occupied_threshold)
+  {
+    // Occupied but not human enough: "object" needs positive evidence against
+    // a human, otherwise (e.g. a person standing still) stay cautious.
+    return m.belief(NOT_HUMAN) >= d.not_human_threshold ? ZoneClass::OBJECT : ZoneClass::UNKNOWN;
+  }
+  if (m.belief(FREE) >= d.free_threshold) return ZoneClass::FREE;
+  return ZoneClass::UNKNOWN;
+}
+
+void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
+{
+  const std::size_t n_zones = params_.zones.size();
+  const std::size_t n_sonars = robot_.sonars.size();
+  const std::size_t n_pirs = robot_.pirs.size();
+
+  out.perception.stamp_s = frame.stamp_s;
+  out.perception.sensor_seq = frame.seq;
+  out.perception.zones.resize(n_zones);
+  out.perception.nearest_human = Nearest{};
+  out.perception.nearest_obstacle = Nearest{};
+  out.zones.resize(n_zones);
+  FrameDiagnostics& diag = out.diagnostics;
+  diag = FrameDiagnostics{};
+
+  diag.bad_stamp = !std::isfinite(frame.stamp_s);
+  diag.wrong_sonar_count = frame.sonar_range_m.size() != n_sonars ||
+                           (!frame.sonar_valid.empty() && frame.sonar_valid.size() != n_sonars);
+  diag.wrong_pir_count = frame.pir_triggered.size() != n_pirs ||
+                         (!frame.pir_valid.empty() && frame.pir_valid.size() != n_pirs);
+  if (diag.bad_stamp || diag.wrong_sonar_count || diag.wrong_pir_count)
+  {
+    rejectFrame(out);  // memory and last stamp untouched: the next good frame discounts over the gap
+    return;
+  }
+  diag.valid = true;
+
+  // Elapsed time since the last usable frame; a step back means a replayed or
+  // restarted source, whose old evidence must not be mixed with the new.
+  double dt_s = 0.0;
+  if (has_last_stamp_)
+  {
+    if (frame.stamp_s < last_stamp_s_)
+    {
+      reset();
+      diag.memory_reset = true;
+    }
+    else
+    {
+      dt_s = frame.stamp_s - last_stamp_s_;
+    }
+  }
+  has_last_stamp_ = true;
+  last_stamp_s_ = frame.stamp_s;
+
+  const bool temporal = params_.temporal.mode == TemporalMode::DISCOUNTED_MEMORY;
+  const double memory_alpha = std::exp(-dt_s / params_.temporal.memory_time_constant_s);  // exp(-dt / tau)
+
+  // Step 1: read the sonars.
+  for (std::size_t i = 0; i < n_sonars; ++i)
+  {
+    const bool flag_ok = frame.sonar_valid.empty() || frame.sonar_valid[i] != 0;
+    readings_[i] = classifySonar(frame.sonar_range_m[i], flag_ok, robot_.sonars[i]);
+    if (readings_[i].kind == SonarReadingKind::FAULT) diag.sonar_fault_mask |= 1u << i;
+  }
+  // Step 2: read the PIRs.
+  for (std::size_t j = 0; j < n_pirs; ++j)
+  {
+    pir_ok_[j] = frame.pir_valid.empty() || frame.pir_valid[j] != 0;
+    if (!pir_ok_[j]) diag.pir_fault_mask |= 1u << j;
+    pir_explained_[j] = 0;
+  }
+
+  // Nearest echo per zone, and which triggered PIRs an echo can explain.
+  for (std::size_t z = 0; z < n_zones; ++z)
+  {
+    ZoneReport& r = out.perception.zones[z];
+    r = ZoneReport{};
+    copyGeometry(params_.zones[z], r);
+    zone_has_echo_[z] = 0;
+    for (const SonarFootprint& f : zone_sensors_[z].sonars)
+    {
+      const SonarReading& s = readings_[f.sonar];
+      if (!echoInFootprint(s, f, params_.sonar)) continue;
+      const Vec2 p = echoPoint(robot_.sonars[f.sonar], s.range_m);
+      const double range = p.norm();
+      zone_has_echo_[z] = 1;
+      if (range < r.range_m)
+      {
+        r.range_m = range;
+        r.bearing_rad = std::atan2(p.y(), p.x());
+      }
+    }
+    if (zone_has_echo_[z])
+      for (const PirFootprint& f : zone_sensors_[z].pirs) pir_explained_[f.pir] = 1;
+  }
+
+  for (std::size_t z = 0; z < n_zones; ++z)
+  {
+    ZoneReport& report = out.perception.zones[z];
+    ZoneEvidence& ze = out.zones[z];
+    ze = ZoneEvidence{};
+    ZoneMemory& mem = memory_[z];
+    sources_.clear();
+
+    for (const SonarFootprint& f : zone_sensors_[z].sonars)
+    {
+      const SonarReading& s = readings_[f.sonar];
+      if (s.kind == SonarReadingKind::FAULT) continue;
+      ++ze.sonar_sources;
+      sources_.push_back(sonarMass(s, f, params_.sonar));
+    }
+
+    // Stationary hold: a person who stopped is invisible to the PIRs, so their
+    // silence says nothing here while the echo stays where the person was.
+    bool hold = false;
+    if (temporal && mem.hold)
+    {
+      hold = std::isfinite(report.range_m) &&
+             std::fabs(report.range_m - mem.hold_range_m) <= params_.temporal.hold_range_tolerance_m &&
+             frame.stamp_s - mem.last_human_s <= params_.temporal.stationary_hold_s;
+      if (hold) mem.hold_range_m = report.range_m;  // follow a person who shifts slowly
+      else mem.hold = false;
+    }
+    ze.stationary_hold = hold;
+
+    for (const PirFootprint& f : zone_sensors_[z].pirs)
+    {
+      if (!pir_ok_[f.pir]) continue;
+      ++ze.pir_sources;
+      if (frame.pir_triggered[f.pir])
+      {
+        // The warm body is in a zone of this PIR's view that reflects sound.
+        if (params_.pir.attribute_to_echo_zones && pir_explained_[f.pir] && !zone_has_echo_[z]) continue;
+        sources_.push_back(pirMass(true, f.coverage, params_.pir));
+      }
+      else if (!hold)
+      {
+        sources_.push_back(pirMass(false, f.coverage, params_.pir));
+      }
+    }
+
+    // Step 3: combine this frame's sensors (eq. 1, or Yager).
+    const Combination c = combine(sources_.data(), sources_.size(), params_.rule);
+    ze.frame_mass = c.mass;
+    ze.frame_conflict = c.conflict;  // K
+    ze.total_conflict = c.status == CombinationStatus::TOTAL_CONFLICT;
+    if (ze.total_conflict) ++diag.total_conflict_zones;
+    ze.trusted = !ze.total_conflict && ze.sonar_sources > 0 && ze.pir_sources > 0;
+
+    if (temporal)
+    {
+      const MassFunction evidence = discount(c.mass, conflictReliability(c.conflict, params_.decision.conflict_threshold));
+      const Combination t = combine(discount(mem.mass, memory_alpha), evidence, params_.rule);
+      ze.memory_conflict = t.conflict;
+      // Total conflict with the memory can only follow dt = 0: the newer evidence wins.
+      mem.mass = t.ok() ? t.mass : evidence;
+      ze.mass = mem.mass;
+    }
+    else
+    {
+      ze.mass = c.mass;  // step 6: the next frame starts from ignorance
+    }
+
+    // Steps 4 and 5: probability of a human and the decision.
+    fillBelief(ze.mass, ze.frame_conflict, report);
+    report.decision = decide(ze);
+    if (!ze.trusted) ++diag.untrusted_zones;
+
+    if (temporal && report.decision == ZoneClass::HUMAN && std::isfinite(report.range_m) &&
+        params_.temporal.stationary_hold_s > 0.0)
+    {
+      mem.hold = true;
+      mem.hold_range_m = report.range_m;
+      mem.last_human_s = frame.stamp_s;
+    }
+
+    if (report.decision == ZoneClass::HUMAN)
+      keepNearest(report, params_.zones[z], out.perception.nearest_human);
+    else if (report.decision == ZoneClass::OBJECT ||
+             (report.decision == ZoneClass::UNKNOWN && std::isfinite(report.range_m)))
+      keepNearest(report, params_.zones[z], out.perception.nearest_obstacle);
+  }
+
+  out.perception.trusted = diag.untrusted_zones <= params_.max_untrusted_zones;
+}
+
+}  // namespace hfr::evidence

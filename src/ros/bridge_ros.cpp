@@ -1,0 +1,265 @@
+#include "human_friendly_robot/ros/bridge_ros.h"
+
+#include "human_friendly_robot/bridge/codec.h"
+#include "human_friendly_robot/config/bridge_params_yaml.h"
+#include "human_friendly_robot/config/robot_config_yaml.h"
+#include "human_friendly_robot/ros/conversions.h"
+#include "human_friendly_robot/ros/params.h"
+
+#include <human_friendly_robot/PirState.h>
+#include <human_friendly_robot/SensorFrame.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Range.h>
+
+#include <chrono>
+
+namespace hfr {
+
+double BridgeRos::steadyNow()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater_(nh, pnh)
+{
+  robot_ = RobotConfig::reference();
+  loadParams(pnh, [&](config::YamlReader& r) {
+    config::YamlReader robot = r.child("robot");
+    config::read(robot, robot_);
+    config::YamlReader bridge = r.child("bridge");
+    config::read(bridge, params_);
+    r.finish();
+  });
+  validator_ = std::make_unique<bridge::FrameValidator>(robot_, params_.validator);
+  commander_ = std::make_unique<bridge::MotorCommander>(robot_, params_);
+  odometry_ = std::make_unique<bridge::Odometry>(robot_.drive);
+  start_s_ = steadyNow();
+
+  frame_pub_ = nh_.advertise<human_friendly_robot::SensorFrame>("sensor_frame", 10);
+  pir_pub_ = nh_.advertise<human_friendly_robot::PirState>("pir", 10);
+  for (size_t i = 0; i < robot_.sonars.size(); ++i)
+    sonar_pubs_.push_back(nh_.advertise<sensor_msgs::Range>("sonar/" + std::to_string(i), 10));
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 20);
+
+  std::vector<geometry_msgs::TransformStamped> statics;
+  for (const SonarConfig& s : robot_.sonars)
+    statics.push_back(sensorTransform(robot_, s.frame_id, s.x_m, s.y_m, s.yaw_rad));
+  for (const PirConfig& p : robot_.pirs)
+    statics.push_back(sensorTransform(robot_, p.frame_id, p.x_m, p.y_m, p.yaw_rad));
+  for (auto& t : statics) t.header.stamp = ros::Time::now();
+  static_tf_.sendTransform(statics);
+
+  updater_.setHardwareID("lcm:" + params_.lcm_url);
+  frame_rate_min_hz_ = 0.8 / params_.frame_period_s;
+  frame_rate_max_hz_ = 1.2 / params_.frame_period_s;
+  frame_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+      diagnostic_updater::FrequencyStatusParam(&frame_rate_min_hz_, &frame_rate_max_hz_, 0.0, 10), "sensor frames");
+  updater_.add(*frame_rate_);
+  updater_.add("lcm bridge", this, &BridgeRos::diagnose);
+
+  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BridgeRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
+  // Steady clock on purpose: watchdogs must fire also when sim time stops.
+  timer_ = nh_.createSteadyTimer(ros::WallDuration(params_.frame_period_s), &BridgeRos::onTimer, this);
+
+  link_ = std::make_unique<bridge::LcmLink>(params_.lcm_url);
+  link_->subscribe(channel::SENSOR_FRAME, [this](const std::string&, const uint8_t* d, size_t n) { onSensorFrame(d, n); });
+  link_->subscribe(channel::MOTOR_STATE, [this](const std::string&, const uint8_t* d, size_t n) { onMotorState(d, n); });
+  link_->subscribe(channel::HEARTBEAT_MCU, [this](const std::string&, const uint8_t* d, size_t n) { onMcuHeartbeat(d, n); });
+  link_->start();
+  ROS_INFO_STREAM("lcm bridge on " << params_.lcm_url << " with " << robot_.sonars.size() << " sonars, "
+                                   << robot_.pirs.size() << " PIRs");
+}
+
+BridgeRos::~BridgeRos()
+{
+  if (link_) link_->stop();
+}
+
+void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
+{
+  McuFrame frame;
+  std::string error;
+  const ros::Time stamp = ros::Time::now();
+  bridge::FrameCheck check;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!bridge::decode(data, size, frame, error))
+    {
+      ++decode_errors_;
+      last_problem_ = error;
+      ROS_WARN_STREAM_THROTTLE(1.0, "SENSOR_FRAME dropped: " << error);
+      return;
+    }
+    check = validator_->check(frame);
+    if (check.drop) return;
+    if (check.usable) commander_->sensorFrame(frame.seq, steadyNow());
+    if (check.problems) last_problem_ = "frame " + std::to_string(frame.seq) + ": " + bridge::describeProblems(check.problems);
+    if (!check.usable) ROS_WARN_STREAM_THROTTLE(1.0, "SENSOR_FRAME " << frame.seq << " rejected: " << check.reason);
+    ++frames_published_;
+  }
+  frame_rate_->tick();
+
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = robot_.base_frame;
+  auto frame_msg = boost::make_shared<human_friendly_robot::SensorFrame>();
+  toMsg(frame, check, header, *frame_msg);
+  frame_pub_.publish(boost::shared_ptr<const human_friendly_robot::SensorFrame>(frame_msg));
+  if (!check.usable) return;  // Range and PIR topics carry data only
+
+  for (size_t i = 0; i < robot_.sonars.size(); ++i)
+  {
+    auto range = boost::make_shared<sensor_msgs::Range>();
+    toMsg(robot_.sonars[i], frame.sonar_status[i], frame.sonar_range_m[i], check.sonar_ok[i] != 0, stamp,
+          params_.sonar_field_of_view_margin, *range);
+    sonar_pubs_[i].publish(boost::shared_ptr<const sensor_msgs::Range>(range));
+  }
+  auto pir = boost::make_shared<human_friendly_robot::PirState>();
+  toMsg(frame, robot_, header, *pir);
+  pir_pub_.publish(boost::shared_ptr<const human_friendly_robot::PirState>(pir));
+}
+
+void BridgeRos::onMotorState(const uint8_t* data, size_t size)
+{
+  MotorState state;
+  std::string error;
+  auto odom = boost::make_shared<nav_msgs::Odometry>();
+  geometry_msgs::TransformStamped tf;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!bridge::decode(data, size, state, error))
+    {
+      ++decode_errors_;
+      last_problem_ = error;
+      ROS_WARN_STREAM_THROTTLE(1.0, "MOTOR_STATE dropped: " << error);
+      return;
+    }
+    ++motor_states_;
+    last_motor_state_s_ = steadyNow();
+    const int32_t old_faults = commander_->lastMotorFaults();
+    commander_->motorState(state, last_motor_state_s_);
+    if (commander_->lastMotorFaults() && !old_faults)
+      ROS_ERROR_STREAM("motor driver fault flags 0x" << std::hex << state.fault_flags << ": stopping");
+    const bridge::OdomUpdate u = odometry_->update(state.left_ticks, state.right_ticks, state.utime);
+    if (u == bridge::OdomUpdate::IMPLAUSIBLE)
+    {
+      ++odom_rejected_;
+      last_problem_ = "implausible encoder jump in motor state " + std::to_string(state.seq);
+    }
+    toMsg(odometry_->pose(), odometry_->twist(), robot_, ros::Time::now(), *odom, tf);
+  }
+  odom_pub_.publish(boost::shared_ptr<const nav_msgs::Odometry>(odom));
+  tf_.sendTransform(tf);
+}
+
+void BridgeRos::onMcuHeartbeat(const uint8_t* data, size_t size)
+{
+  Heartbeat hb;
+  std::string error;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!bridge::decode(data, size, hb, error))
+  {
+    ++decode_errors_;
+    last_problem_ = error;
+    return;
+  }
+  last_mcu_heartbeat_s_ = steadyNow();
+}
+
+void BridgeRos::onCmdVel(const geometry_msgs::TwistConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double now_s = steadyNow();
+  if (!commander_->setTwist(fromMsg(*msg), now_s))
+  {
+    last_problem_ = "cmd_vel with NaN or inf refused";
+    ROS_ERROR_STREAM_THROTTLE(1.0, "cmd_vel with NaN or inf refused: motors stopped");
+  }
+  sendCommand(now_s);
+}
+
+void BridgeRos::sendCommand(double now_s)
+{
+  const MotorCommand c = commander_->next(now_s, static_cast<int64_t>(ros::WallTime::now().toNSec() / 1000));
+  if (!c.enable) last_stop_reasons_ = commander_->stopReasons(now_s);
+  link_->publish(channel::MOTOR_COMMAND, bridge::encode(c));
+  ++commands_sent_;
+}
+
+void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now_s = steadyNow();
+    const uint32_t reasons = commander_->stopReasons(now_s);
+    if (reasons)
+    {
+      if (reasons != last_stop_reasons_)
+        ROS_WARN_STREAM("motors stopped: " << bridge::describeStopReasons(reasons));
+      last_stop_reasons_ = reasons;
+      sendCommand(now_s);  // keep the driver at zero explicitly
+    }
+    else
+    {
+      last_stop_reasons_ = 0;
+    }
+    if (last_heartbeat_sent_s_ < 0.0 || now_s - last_heartbeat_sent_s_ >= params_.heartbeat_period_s)
+    {
+      Heartbeat hb;
+      hb.utime = static_cast<int64_t>(ros::WallTime::now().toNSec() / 1000);
+      hb.seq = ++heartbeat_seq_;
+      hb.name = "lcm_bridge";
+      hb.state = reasons ? Heartbeat::State::WARN : Heartbeat::State::OK;
+      hb.uptime_ms = static_cast<int64_t>(1000.0 * (now_s - start_s_));
+      link_->publish(channel::HEARTBEAT_HOST, bridge::encode(hb));
+      last_heartbeat_sent_s_ = now_s;
+    }
+  }
+  updater_.update();
+}
+
+void BridgeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  using diagnostic_msgs::DiagnosticStatus;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double now_s = steadyNow();
+  const uint32_t reasons = commander_->stopReasons(now_s);
+  const bool motor_silent = last_motor_state_s_ < 0.0 || now_s - last_motor_state_s_ > params_.motor_state_timeout_s;
+  const bool mcu_silent = last_mcu_heartbeat_s_ < 0.0 || now_s - last_mcu_heartbeat_s_ > params_.mcu_heartbeat_timeout_s;
+  if (!link_->healthy())
+    status.summary(DiagnosticStatus::ERROR, "LCM link failed");
+  else if (reasons & (bridge::SENSOR_TIMEOUT | bridge::MOTOR_FAULT))
+    status.summary(DiagnosticStatus::ERROR, "motors stopped: " + bridge::describeStopReasons(reasons));
+  else if (motor_silent)
+    status.summary(DiagnosticStatus::ERROR, "no motor state from the driver");
+  else if (reasons)
+    status.summary(DiagnosticStatus::WARN, "motors stopped: " + bridge::describeStopReasons(reasons));
+  else if (mcu_silent)
+    status.summary(DiagnosticStatus::WARN, "no MCU heartbeat");
+  else
+    status.summary(DiagnosticStatus::OK, "driving");
+  const bridge::ValidatorCounters& v = validator_->counters();
+  status.add("lcm url", params_.lcm_url);
+  status.add("frames received", v.frames);
+  status.add("frames published", frames_published_);
+  status.add("frames rejected", v.rejected);
+  status.add("duplicate frames", v.duplicates);
+  status.add("lost frames (seq gaps)", v.lost_frames);
+  status.add("seq resets", v.resets);
+  status.add("bad ranges", v.bad_ranges);
+  status.add("sonar faults", v.sonar_faults);
+  status.add("MCU clock problems", v.clock_problems);
+  status.add("decode errors", decode_errors_);
+  status.add("motor states", motor_states_);
+  status.add("odometry samples rejected", odom_rejected_);
+  status.add("commands sent", commands_sent_);
+  status.add("cmd_vel watchdog trips", commander_->cmdVelTrips());
+  status.add("sensor watchdog trips", commander_->sensorTrips());
+  status.add("motor fault stops", commander_->faultStops());
+  status.add("invalid cmd_vel", commander_->invalidCmdVels());
+  status.addf("cmd_vel age [s]", "%.3f", commander_->cmdVelAge(now_s));
+  status.addf("sensor frame age [s]", "%.3f", commander_->sensorAge(now_s));
+  status.add("last problem", last_problem_);
+}
+
+}  // namespace hfr

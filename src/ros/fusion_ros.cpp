@@ -1,0 +1,113 @@
+#include "human_friendly_robot/ros/fusion_ros.h"
+
+#include "human_friendly_robot/config/fusion_params_yaml.h"
+#include "human_friendly_robot/config/robot_config_yaml.h"
+#include "human_friendly_robot/ros/conversions.h"
+#include "human_friendly_robot/ros/markers.h"
+#include "human_friendly_robot/ros/params.h"
+
+#include <human_friendly_robot/HumanZones.h>
+#include <visualization_msgs/MarkerArray.h>
+
+namespace hfr {
+
+FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater_(nh, pnh)
+{
+  evidence::FusionParams params;
+  robot_ = RobotConfig::reference();
+  loadParams(pnh, [&](config::YamlReader& r) {
+    config::YamlReader robot = r.child("robot");
+    config::read(robot, robot_);
+    config::YamlReader fusion = r.child("fusion");
+    config::read(fusion, params);
+    r.get("frame_period_s", frame_period_s_);
+    stale_timeout_s_ = 3.0 * frame_period_s_;
+    r.get("stale_timeout_s", stale_timeout_s_);
+    if (!(frame_period_s_ > 0.0)) r.error("frame_period_s", "must be > 0");
+    if (!(stale_timeout_s_ > frame_period_s_)) r.error("stale_timeout_s", "must be > frame_period_s");
+    for (const std::string& p : evidence::FusionCycle::problems(params, robot_)) r.error("fusion", p);
+    r.finish();
+  });
+  fusion_ = std::make_unique<evidence::FusionCycle>(params, robot_);
+
+  zones_pub_ = nh_.advertise<human_friendly_robot::HumanZones>("human_zones", 10);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("visualization", 2);
+  frame_sub_ = nh_.subscribe("sensor_frame", 10, &FusionRos::onFrame, this, ros::TransportHints().tcpNoDelay());
+  updater_.setHardwareID("fusion");
+  updater_.add("fusion", this, &FusionRos::diagnose);
+  last_frame_wall_ = ros::WallTime::now();
+  // Wall clock on purpose: staleness of the sensors must be detected also
+  // when sim time stops advancing.
+  stale_timer_ = nh_.createWallTimer(ros::WallDuration(stale_timeout_s_ / 3.0), &FusionRos::onStaleCheck, this);
+}
+
+void FusionRos::onFrame(const human_friendly_robot::SensorFrameConstPtr& msg)
+{
+  last_frame_wall_ = ros::WallTime::now();
+  stale_ = false;
+  ++frames_;
+  if (!msg->valid)
+  {
+    ++rejected_frames_;
+    last_problem_ = "bridge rejected frame " + std::to_string(msg->seq) + ": " + msg->invalid_reason;
+  }
+  last_seq_ = msg->seq;
+  fromMsg(*msg, frame_);
+  fusion_->fuse(frame_, out_);
+  if (!out_.perception.trusted) ++untrusted_frames_;
+  const std::vector<std::string> problems = out_.diagnostics.describe();
+  if (!problems.empty()) last_problem_ = problems.front();
+  std_msgs::Header header = msg->header;
+  header.frame_id = robot_.base_frame;
+  publish(out_, header);
+  updater_.update();
+}
+
+void FusionRos::onStaleCheck(const ros::WallTimerEvent&)
+{
+  if ((ros::WallTime::now() - last_frame_wall_).toSec() <= stale_timeout_s_) return;
+  if (!stale_) ++stale_events_;
+  stale_ = true;
+  // Tell the controller that nothing around the robot is known any more.
+  evidence::FusionOutput blind;
+  fusion_->markBlind(ros::Time::now().toSec(), last_seq_, blind);
+  std_msgs::Header header;
+  header.stamp = ros::Time::now();
+  header.frame_id = robot_.base_frame;
+  publish(blind, header);
+  updater_.update();
+}
+
+void FusionRos::publish(const evidence::FusionOutput& out, const std_msgs::Header& header)
+{
+  human_friendly_robot::HumanZonesPtr zones = boost::make_shared<human_friendly_robot::HumanZones>();
+  toMsg(out, header, *zones);
+  zones_pub_.publish(boost::shared_ptr<const human_friendly_robot::HumanZones>(zones));
+  if (markers_pub_.getNumSubscribers() > 0)
+  {
+    visualization_msgs::MarkerArrayPtr markers = boost::make_shared<visualization_msgs::MarkerArray>();
+    zoneMarkers(out.perception, header, *markers);
+    markers_pub_.publish(boost::shared_ptr<const visualization_msgs::MarkerArray>(markers));
+  }
+}
+
+void FusionRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  using diagnostic_msgs::DiagnosticStatus;
+  if (stale_)
+    status.summaryf(DiagnosticStatus::ERROR, "no sensor frame for more than %.2f s: zones UNKNOWN", stale_timeout_s_);
+  else if (!out_.perception.trusted)
+    status.summary(DiagnosticStatus::ERROR, "perception untrusted: " + last_problem_);
+  else if (!out_.diagnostics.describe().empty())
+    status.summary(DiagnosticStatus::WARN, last_problem_);
+  else
+    status.summary(DiagnosticStatus::OK, "fusing");
+  status.add("frames", frames_);
+  status.add("frames rejected by the bridge", rejected_frames_);
+  status.add("untrusted frames", untrusted_frames_);
+  status.add("stale events", stale_events_);
+  status.add("last sensor seq", last_seq_);
+  status.add("last problem", last_problem_);
+}
+
+}  // namespace hfr

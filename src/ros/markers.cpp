@@ -1,0 +1,85 @@
+#include "human_friendly_robot/ros/markers.h"
+
+#include "human_friendly_robot/common/geometry.h"
+
+#include <cmath>
+
+namespace hfr {
+
+namespace {
+
+std_msgs::ColorRGBA color(ZoneClass c, double p_human)
+{
+  std_msgs::ColorRGBA rgba;
+  rgba.a = static_cast<float>(0.25 + 0.5 * std::min(1.0, std::max(0.0, p_human)));
+  switch (c)
+  {
+    case ZoneClass::HUMAN: rgba.r = 0.9f; rgba.g = 0.1f; rgba.b = 0.1f; break;
+    case ZoneClass::OBJECT: rgba.r = rgba.g = rgba.b = 0.4f; break;
+    case ZoneClass::FREE: rgba.r = 0.1f; rgba.g = 0.8f; rgba.b = 0.2f; break;
+    case ZoneClass::UNKNOWN: rgba.r = 0.95f; rgba.g = 0.8f; rgba.b = 0.1f; break;
+  }
+  return rgba;
+}
+
+geometry_msgs::Point point(double r, double a)
+{
+  geometry_msgs::Point p;
+  p.x = r * std::cos(a);
+  p.y = r * std::sin(a);
+  return p;
+}
+
+}  // namespace
+
+void zoneMarkers(const Perception& perception, const std_msgs::Header& header,
+                 visualization_msgs::MarkerArray& markers)
+{
+  constexpr int SEGMENTS = 8;  // per zone arc
+  markers.markers.clear();
+  for (size_t i = 0; i < perception.zones.size(); ++i)
+  {
+    const ZoneReport& z = perception.zones[i];
+    visualization_msgs::Marker m;
+    m.header = header;
+    m.ns = "zones";
+    m.id = static_cast<int>(i);
+    m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = 1.0;
+    m.color = color(perception.trusted ? z.decision : ZoneClass::UNKNOWN, z.p_human);
+    double width = wrapAngle(z.bearing_max_rad - z.bearing_min_rad);
+    if (width <= 0.0) width += 2.0 * PI;
+    for (int s = 0; s < SEGMENTS; ++s)
+    {
+      const double a0 = z.bearing_min_rad + width * s / SEGMENTS;
+      const double a1 = z.bearing_min_rad + width * (s + 1) / SEGMENTS;
+      const geometry_msgs::Point in0 = point(z.range_min_m, a0), in1 = point(z.range_min_m, a1);
+      const geometry_msgs::Point out0 = point(z.range_max_m, a0), out1 = point(z.range_max_m, a1);
+      m.points.insert(m.points.end(), {in0, out0, out1, in0, out1, in1});
+    }
+    markers.markers.push_back(m);
+
+    visualization_msgs::Marker e;
+    e.header = header;
+    e.ns = "echoes";
+    e.id = static_cast<int>(i);
+    e.type = visualization_msgs::Marker::SPHERE;
+    e.pose.orientation.w = 1.0;
+    e.scale.x = e.scale.y = e.scale.z = 0.08;
+    e.color = color(z.decision, 1.0);
+    if (std::isfinite(z.range_m))
+    {
+      e.action = visualization_msgs::Marker::ADD;
+      e.pose.position = point(z.range_m, z.bearing_rad);
+    }
+    else
+    {
+      e.action = visualization_msgs::Marker::DELETE;
+    }
+    markers.markers.push_back(e);
+  }
+}
+
+}  // namespace hfr

@@ -1,0 +1,126 @@
+// Benchmark of the evidence-fusion core: one full 8-zone fusion cycle with all
+// sensors (8 sonars, 4 PIRs, default DISCOUNTED_MEMORY mode) and one two-source
+// Dempster combination. Prints median and p99 in nanoseconds.
+//
+// Usage: bench_fusion [samples]   (default 20000)
+// Target: full cycle <= 5 us median. Wall-clock time is used here only; the
+// core itself never reads a clock.
+#include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/evidence/combination.h"
+#include "human_friendly_robot/evidence/fusion_cycle.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using hfr::evidence::FusionCycle;
+using hfr::evidence::FusionOutput;
+using hfr::evidence::FusionParams;
+using hfr::evidence::MassFunction;
+using hfr::evidence::SensorFrame;
+
+constexpr double PERIOD_S = 0.05;    // the paper's fusion period
+constexpr int FRAME_VARIANTS = 64;   // pre-built frames, cycled so branches are not all predicted
+constexpr int COMBINE_BATCH = 256;   // one combination is below the clock's resolution: time batches
+constexpr double TARGET_CYCLE_NS = 5000.0;
+
+struct Stats
+{
+  double median_ns = 0.0;
+  double p99_ns = 0.0;
+};
+
+Stats summarise(std::vector<double>& ns)
+{
+  std::sort(ns.begin(), ns.end());
+  Stats s;
+  s.median_ns = ns[ns.size() / 2];
+  s.p99_ns = ns[std::min(ns.size() - 1, static_cast<std::size_t>(0.99 * ns.size()))];
+  return s;
+}
+
+/// Realistic frames: a few echoes at random ranges, some faults-free no-echo
+/// beams, PIRs firing now and then (seeded, so every run measures the same).
+std::vector<SensorFrame> makeFrames(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> range(0.1, 2.9);
+  std::uniform_int_distribution<int> pick(0, 3);
+  std::vector<SensorFrame> frames(FRAME_VARIANTS);
+  for (SensorFrame& f : frames)
+  {
+    f.sonar_range_m.resize(8);
+    for (double& r : f.sonar_range_m) r = pick(rng) == 0 ? std::numeric_limits<double>::infinity() : range(rng);
+    f.pir_triggered.resize(4);
+    for (std::size_t j = 0; j < 4; ++j) f.pir_triggered[j] = pick(rng) == 0;
+  }
+  return frames;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const int samples = argc > 1 ? std::max(100, std::atoi(argv[1])) : 20000;
+  std::mt19937 rng(12345);
+  std::vector<SensorFrame> frames = makeFrames(rng);
+  FusionCycle cycle(FusionParams{}, hfr::RobotConfig::reference());
+  FusionOutput out;
+
+  // Warm-up: sizes the output vectors and the caches.
+  double t_s = 0.0;
+  for (int i = 0; i < 2000; ++i, t_s += PERIOD_S)
+  {
+    SensorFrame& f = frames[i % FRAME_VARIANTS];
+    f.stamp_s = t_s;
+    cycle.fuse(f, out);
+  }
+
+  std::vector<double> cycle_ns(samples);
+  double sink = 0.0;
+  for (int i = 0; i < samples; ++i, t_s += PERIOD_S)
+  {
+    SensorFrame& f = frames[i % FRAME_VARIANTS];
+    f.stamp_s = t_s;
+    const auto start = Clock::now();
+    cycle.fuse(f, out);
+    const auto stop = Clock::now();
+    cycle_ns[i] = std::chrono::duration<double, std::nano>(stop - start).count();
+    sink += out.perception.zones[i % 8].p_human;
+  }
+
+  // Two sonar/PIR-like sources, varied so the compiler cannot fold them.
+  std::vector<MassFunction> a(COMBINE_BATCH), b(COMBINE_BATCH);
+  std::uniform_real_distribution<double> mass(0.0, 0.95);
+  for (int i = 0; i < COMBINE_BATCH; ++i)
+  {
+    a[i] = MassFunction::simpleSupport(hfr::evidence::OCCUPIED, mass(rng));
+    b[i] = MassFunction::simpleSupport(i % 2 ? hfr::evidence::HUMAN : hfr::evidence::NOT_HUMAN, mass(rng));
+  }
+  std::vector<double> combine_ns(samples);
+  for (int i = 0; i < samples; ++i)
+  {
+    const auto start = Clock::now();
+    for (int k = 0; k < COMBINE_BATCH; ++k) sink += hfr::evidence::combineDempster(a[k], b[k]).mass.mass(hfr::evidence::HUMAN);
+    const auto stop = Clock::now();
+    combine_ns[i] = std::chrono::duration<double, std::nano>(stop - start).count() / COMBINE_BATCH;
+  }
+
+  const Stats c = summarise(cycle_ns);
+  const Stats d = summarise(combine_ns);
+  std::printf("bench_fusion: %d samples\n", samples);
+  std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s): median %.0f ns, p99 %.0f ns  [target median <= %.0f ns: %s]\n",
+              hfr::evidence::toString(cycle.params().temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS,
+              c.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
+  std::printf("two-source Dempster combination (mean of %d per sample): median %.1f ns, p99 %.1f ns\n",
+              COMBINE_BATCH, d.median_ns, d.p99_ns);
+  std::printf("(checksum %.3f)\n", sink);
+  return c.median_ns <= TARGET_CYCLE_NS ? 0 : 1;
+}

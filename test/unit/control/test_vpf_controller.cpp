@@ -1,0 +1,538 @@
+// The controller step: eq. (11) case table, human priority, limits, goal
+// tolerance, refusals, governor, stuck escape and GNRON.
+#include "human_friendly_robot/control/vpf_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+using hfr::PI;
+using hfr::Vec2;
+using namespace hfr::control;
+
+namespace {
+
+constexpr double EQ_TOL = 1e-9;    // closed-form values
+constexpr double CMD_TOL = 1e-9;   // limits are applied exactly
+constexpr double DT_S = 0.05;      // the fusion period
+constexpr double INF = std::numeric_limits<double>::infinity();
+
+// Eight 45-degree zones, zone 0 straight ahead, counter-clockwise, all FREE.
+hfr::Perception eightZones(double stamp_s)
+{
+  hfr::Perception p;
+  p.stamp_s = stamp_s;
+  p.trusted = true;
+  for (int i = 0; i < 8; ++i)
+  {
+    hfr::ZoneReport z;
+    const double c = hfr::wrapAngle(i * PI / 4.0);
+    z.bearing_min_rad = c - PI / 8.0;
+    z.bearing_max_rad = c + PI / 8.0;
+    z.range_min_m = 0.2;
+    z.range_max_m = 3.0;
+    z.bearing_rad = c;
+    z.decision = hfr::ZoneClass::FREE;
+    p.zones.push_back(z);
+  }
+  return p;
+}
+
+// Puts a detection at range_m from the base_link origin into the zone that covers bearing_rad.
+void put(hfr::Perception& p, hfr::ZoneClass decision, double range_m, double bearing_rad)
+{
+  const int i = static_cast<int>(std::lround(hfr::wrapAngle(bearing_rad) / (PI / 4.0)) + 8) % 8;
+  p.zones[static_cast<size_t>(i)].decision = decision;
+  p.zones[static_cast<size_t>(i)].range_m = range_m;
+  p.zones[static_cast<size_t>(i)].bearing_rad = bearing_rad;
+}
+
+RobotState at(double x, double y, double yaw, double stamp_s, double v = 0.0, double omega = 0.0)
+{
+  RobotState s;
+  s.stamp_s = stamp_s;
+  s.pose.x_m = x;
+  s.pose.y_m = y;
+  s.pose.yaw_rad = yaw;
+  s.v_m_s = v;
+  s.omega_rad_s = omega;
+  return s;
+}
+
+const hfr::RobotConfig& robot()
+{
+  static const hfr::RobotConfig r = hfr::RobotConfig::reference();
+  return r;
+}
+
+// Same inputs for n steps; returns the last output.
+VpfOutput repeat(VpfController& c, const RobotState& s0, const Vec2& goal, hfr::Perception p, int n,
+                 double& t)
+{
+  VpfOutput out;
+  for (int i = 0; i < n; ++i, t += DT_S)
+  {
+    RobotState s = s0;
+    s.stamp_s = t;
+    p.stamp_s = t;
+    out = c.step(s, goal, p, t);
+  }
+  return out;
+}
+
+// Wall x = wall_x_m in odom, seen by the eight zones of a robot at pose.
+hfr::Perception seeWall(const hfr::Pose2& pose, double wall_x_m, double stamp_s)
+{
+  hfr::Perception p = eightZones(stamp_s);
+  const double d = wall_x_m - pose.x_m;           // perpendicular distance
+  const double normal = hfr::wrapAngle(-pose.yaw_rad);  // wall normal direction in base_link
+  for (hfr::ZoneReport& z : p.zones)
+  {
+    const double c = z.bearing_rad;
+    const double delta = hfr::angleDiff(normal, c);
+    double range = INF, bearing = c;
+    if (std::fabs(delta) <= PI / 8.0)
+    {
+      range = d;
+      bearing = normal;
+    }
+    else
+    {
+      const double edge = c + (delta > 0.0 ? PI / 8.0 : -PI / 8.0);
+      const double a = hfr::angleDiff(normal, edge);
+      if (std::fabs(a) < PI / 2.0)
+      {
+        range = d / std::cos(a);
+        bearing = hfr::wrapAngle(edge);
+      }
+    }
+    if (range <= 3.0)
+    {
+      z.decision = hfr::ZoneClass::OBJECT;
+      z.range_m = range;
+      z.bearing_rad = bearing;
+    }
+  }
+  return p;
+}
+
+// Drives a unicycle toward goal next to the wall; returns the final output.
+VpfOutput driveToGoalNearWall(const VpfParams& params, const Vec2& goal, double wall_x_m, double duration_s)
+{
+  VpfController c(params, robot());
+  hfr::Pose2 pose;
+  double v = 0.0, omega = 0.0;
+  VpfOutput out;
+  for (double t = 0.0; t < duration_s; t += DT_S)
+  {
+    RobotState s;
+    s.stamp_s = t;
+    s.pose = pose;
+    s.v_m_s = v;
+    s.omega_rad_s = omega;
+    out = c.step(s, goal, seeWall(pose, wall_x_m, t), t);
+    if (out.status == NavStatus::GOAL_REACHED) return out;
+    v = out.v_m_s;
+    omega = out.omega_rad_s;
+    pose.x_m += v * std::cos(pose.yaw_rad) * DT_S;
+    pose.y_m += v * std::sin(pose.yaw_rad) * DT_S;
+    pose.yaw_rad = hfr::wrapAngle(pose.yaw_rad + omega * DT_S);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(VpfController, Eq11CaseTable)
+{
+  using hfr::ZoneClass;
+  struct Row
+  {
+    std::string name;
+    ZoneClass a_class;
+    double a_range_m, a_bearing_rad;
+    ZoneClass b_class;
+    double b_range_m, b_bearing_rad;
+    VpfCase expected;
+    double rep_m_s, rep_human_m_s;  // expected |V_rep|, |V_rephuman|
+  };
+  // clearances are range - 0.2 m; values are eq. 8 / 9 by hand:
+  //   human at 0.2 m: 0.7 / 0.2 e^-0.5 = 2.122857308994217
+  //   obstacle at 0.5 m: 0.5 / 0.5 e^-1.25 = 0.286504796860190
+  //   human at 0.6 m treated as obstacle: 0.5 / 0.6 e^-1.5 = 0.185941800123692
+  const std::vector<Row> rows = {
+      {"nothing around: V_a only", ZoneClass::FREE, INF, 0.0, ZoneClass::FREE, INF, 0.0,
+       VpfCase::ATTRACTION_ONLY, 0.0, 0.0},
+      {"human in A0", ZoneClass::HUMAN, 0.4, 0.5, ZoneClass::FREE, INF, 0.0, VpfCase::HUMAN, 0.0,
+       2.1228573089942167},
+      {"human in A0 and obstacle in A1: obstacle suppressed", ZoneClass::HUMAN, 0.4, 0.5, ZoneClass::OBJECT, 0.5,
+       -1.0, VpfCase::HUMAN, 0.0, 2.1228573089942167},
+      {"obstacle in A1", ZoneClass::OBJECT, 0.7, -0.8, ZoneClass::FREE, INF, 0.0, VpfCase::OBSTACLE,
+       0.2865047968601901, 0.0},
+      {"human in A1 but not A0: an obstacle", ZoneClass::HUMAN, 0.8, 0.5, ZoneClass::FREE, INF, 0.0,
+       VpfCase::OBSTACLE, 0.18594180012369152, 0.0},
+      {"unknown zone with an echo in A1: an obstacle", ZoneClass::UNKNOWN, 0.7, -0.8, ZoneClass::FREE, INF, 0.0,
+       VpfCase::OBSTACLE, 0.2865047968601901, 0.0},
+      {"obstacle beyond A1", ZoneClass::OBJECT, 1.5, -0.8, ZoneClass::FREE, INF, 0.0, VpfCase::ATTRACTION_ONLY,
+       0.0, 0.0},
+  };
+  for (const Row& row : rows)
+  {
+    VpfController c(VpfParams(), robot());
+    hfr::Perception p = eightZones(0.0);
+    if (row.a_class != ZoneClass::FREE) put(p, row.a_class, row.a_range_m, row.a_bearing_rad);
+    if (row.b_class != ZoneClass::FREE) put(p, row.b_class, row.b_range_m, row.b_bearing_rad);
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), Vec2(5.0, 0.0), p, 0.0);
+    SCOPED_TRACE(row.name);
+    EXPECT_EQ(out.status, NavStatus::MOVING);
+    EXPECT_EQ(out.vpf_case, row.expected);
+    EXPECT_NEAR(out.terms.v_a.norm(), 0.999996273346828, EQ_TOL);  // eq. 7 at 5 m: 1 - e^-12.5
+    EXPECT_NEAR(out.terms.v_rep.norm(), row.rep_m_s, EQ_TOL);
+    EXPECT_NEAR(out.terms.v_rot.norm(), row.rep_m_s, EQ_TOL);  // eq. 10 has eq. 8's gain and form
+    EXPECT_NEAR(out.terms.v_rep_human.norm(), row.rep_human_m_s, EQ_TOL);
+    const Vec2 sum = out.terms.v_a + out.terms.v_rep + out.terms.v_rot + out.terms.v_rep_human +
+                     out.terms.v_rot_human;
+    EXPECT_NEAR((sum - out.terms.v_sum).norm(), 0.0, EQ_TOL);
+  }
+}
+
+TEST(VpfController, HumanTermsUseTheHumanGainAndRotation)
+{
+  VpfController c(VpfParams(), robot());
+  hfr::Perception p = eightZones(0.0);
+  put(p, hfr::ZoneClass::HUMAN, 0.4, 0.0);  // straight ahead, clearance 0.2
+  const VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), Vec2(5.0, 1.0), p, 0.0);
+  ASSERT_EQ(out.vpf_case, VpfCase::HUMAN);
+  EXPECT_NEAR(out.terms.v_rep_human.x(), -2.1228573089942167, EQ_TOL);  // eq. 9, pushed back
+  EXPECT_NEAR(out.terms.v_rep_human.y(), 0.0, EQ_TOL);
+  // V_roth: 0.5 / 0.2 e^-0.5 = 1.516326649281583, toward the goal's side (left)
+  EXPECT_NEAR(out.terms.v_rot_human.x(), 0.0, EQ_TOL);
+  EXPECT_NEAR(out.terms.v_rot_human.y(), 1.5163266492815834, EQ_TOL);
+  EXPECT_NEAR(out.human_clearance_m, 0.2, EQ_TOL);
+}
+
+TEST(VpfController, HumanAheadLeftWallRightTurnsTowardTheWall)
+{
+  // The paper's experiment (Fig. 4/5): humans ahead-left, a wall on the right.
+  hfr::Perception p = eightZones(0.0);
+  put(p, hfr::ZoneClass::HUMAN, 0.35, PI / 6.0);    // ahead-left, clearance 0.15 (in A0)
+  put(p, hfr::ZoneClass::OBJECT, 0.35, -PI / 2.0);  // wall on the right, clearance 0.15 (in A1)
+  VpfController c(VpfParams(), robot());
+  double t = 0.0;
+  for (int i = 0; i < 40; ++i, t += DT_S)
+  {
+    p.stamp_s = t;
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, t), Vec2(3.0, 0.0), p, t);
+    ASSERT_EQ(out.vpf_case, VpfCase::HUMAN);
+    EXPECT_NEAR(out.terms.v_rep.norm(), 0.0, EQ_TOL);  // the wall's push to the left is suppressed
+    EXPECT_LT(out.terms.v_sum.y(), 0.0);               // toward the wall side
+    EXPECT_LT(out.omega_rad_s, 0.0) << "step " << i;   // turning right, toward the wall
+    if (i == 39)
+    {
+      EXPECT_NEAR(out.omega_rad_s, -VpfParams().limits.max_angular_speed_rad_s, CMD_TOL);
+    }
+  }
+  // Without the human, the same wall turns the robot away from it (left).
+  hfr::Perception wall_only = eightZones(t);
+  put(wall_only, hfr::ZoneClass::OBJECT, 0.35, -PI / 2.0);
+  VpfController c2(VpfParams(), robot());
+  const VpfOutput out = c2.step(at(0.0, 0.0, 0.0, t), Vec2(3.0, 0.0), wall_only, t);
+  EXPECT_EQ(out.vpf_case, VpfCase::OBSTACLE);
+  EXPECT_GT(out.omega_rad_s, 0.0);
+}
+
+TEST(VpfController, RotationSideDoesNotChatter)
+{
+  // Obstacle dead ahead of a goal dead ahead, bearing jittering by +-0.02 rad:
+  // the turning side must stay the one chosen first.
+  VpfController c(VpfParams(), robot());
+  double first_side = 0.0;
+  for (int i = 0; i < 60; ++i)
+  {
+    const double t = i * DT_S;
+    hfr::Perception p = eightZones(t);
+    put(p, hfr::ZoneClass::OBJECT, 0.7, (i % 2 == 0) ? 0.02 : -0.02);
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, t), Vec2(5.0, 0.0), p, t);
+    ASSERT_EQ(out.vpf_case, VpfCase::OBSTACLE);
+    const double side = out.terms.v_rot.y() > 0.0 ? 1.0 : -1.0;
+    if (i == 0) first_side = side;
+    EXPECT_EQ(side, first_side) << "step " << i;
+  }
+}
+
+TEST(VpfController, VelocityLimits)
+{
+  VpfParams params;
+  params.governor.enabled = false;
+  VpfController c(params, robot());
+  double t = 0.0;
+  const VpfOutput out = repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(10.0, 0.0), eightZones(0.0), 100, t);
+  // eq. 7 asks for ~1.0 m/s (2 V_mr); the command is capped at V_mr
+  EXPECT_NEAR(out.v_m_s, params.limits.max_speed_m_s, CMD_TOL);
+  EXPECT_NEAR(out.omega_rad_s, 0.0, CMD_TOL);
+  // a goal far to the left: |omega| capped, wheel speeds within the drive's limit
+  VpfController turn(params, robot());
+  t = 0.0;
+  for (int i = 0; i < 100; ++i, t += DT_S)
+  {
+    hfr::Perception p = eightZones(t);
+    const VpfOutput o = turn.step(at(0.0, 0.0, 0.0, t), Vec2(1.0, 5.0), p, t);
+    EXPECT_LE(std::fabs(o.omega_rad_s), params.limits.max_angular_speed_rad_s + CMD_TOL);
+    const double half = 0.5 * robot().drive.wheel_separation_m;
+    const double wheel = (o.v_m_s + std::fabs(o.omega_rad_s) * half) / robot().drive.wheel_radius_m;
+    EXPECT_LE(wheel, robot().drive.max_wheel_speed_rad_s + CMD_TOL);
+    EXPECT_GE(o.v_m_s, 0.0);
+  }
+}
+
+TEST(VpfController, AccelerationLimits)
+{
+  VpfParams params;
+  params.governor.enabled = false;
+  VpfController c(params, robot());
+  const double a = params.limits.max_accel_m_s2;
+  // first call: ramps from the measured velocity over nominal_period_s
+  VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0, 0.3), Vec2(10.0, 0.0), eightZones(0.0), 0.0);
+  EXPECT_NEAR(out.v_m_s, 0.3 + a * params.limits.nominal_period_s, CMD_TOL);
+  // then from the previous command over the real dt
+  out = c.step(at(0.0, 0.0, 0.0, 0.02, 0.0), Vec2(10.0, 0.0), eightZones(0.02), 0.02);
+  EXPECT_NEAR(out.v_m_s, 0.35 + a * 0.02, CMD_TOL);
+  // the same time again: no change allowed
+  out = c.step(at(0.0, 0.0, 0.0, 0.02, 0.0), Vec2(10.0, 0.0), eightZones(0.02), 0.02);
+  EXPECT_NEAR(out.v_m_s, 0.37, CMD_TOL);
+  // time going backwards: ramp from the measured velocity again
+  out = c.step(at(0.0, 0.0, 0.0, 0.01, 0.1), Vec2(10.0, 0.0), eightZones(0.01), 0.01);
+  EXPECT_NEAR(out.v_m_s, 0.1 + a * params.limits.nominal_period_s, CMD_TOL);
+  // a long gap: likewise
+  out = c.step(at(0.0, 0.0, 0.0, 5.0, 0.2), Vec2(10.0, 0.0), eightZones(5.0), 5.0);
+  EXPECT_NEAR(out.v_m_s, 0.2 + a * params.limits.nominal_period_s, CMD_TOL);
+  // angular acceleration: a goal to the left from standstill
+  VpfController turn(params, robot());
+  out = turn.step(at(0.0, 0.0, 0.0, 0.0), Vec2(0.0, 5.0), eightZones(0.0), 0.0);
+  EXPECT_NEAR(out.omega_rad_s, params.limits.max_angular_accel_rad_s2 * params.limits.nominal_period_s, CMD_TOL);
+  // deceleration: a goal behind makes v drop by at most max_decel * dt per step
+  VpfController brake(params, robot());
+  double t = 0.0;
+  out = repeat(brake, at(0.0, 0.0, 0.0, 0.0), Vec2(10.0, 0.0), eightZones(0.0), 40, t);
+  ASSERT_NEAR(out.v_m_s, 0.5, CMD_TOL);
+  out = brake.step(at(0.0, 0.0, PI, t, 0.5), Vec2(10.0, 0.0), eightZones(t), t);
+  EXPECT_NEAR(out.v_m_s, 0.5 - params.limits.max_decel_m_s2 * DT_S, CMD_TOL);
+}
+
+TEST(VpfController, GoalTolerance)
+{
+  VpfController c(VpfParams(), robot());
+  const Vec2 goal(2.0, 1.0);
+  VpfOutput out = c.step(at(2.0, 0.85, 0.0, 0.0), goal, eightZones(0.0), 0.0);  // 0.15 m away
+  EXPECT_EQ(out.status, NavStatus::MOVING);
+  out = c.step(at(2.0, 0.92, 0.0, 0.05), goal, eightZones(0.05), 0.05);  // 0.08 m: inside 0.10
+  EXPECT_EQ(out.status, NavStatus::GOAL_REACHED);
+  EXPECT_NEAR(out.v_m_s, 0.0, CMD_TOL);
+  EXPECT_NEAR(out.omega_rad_s, 0.0, CMD_TOL);
+  EXPECT_NEAR(out.d_goal_m, 0.08, EQ_TOL);
+  // drifting out to 0.15 m stays reached (tolerance + reacquire = 0.20 m)
+  out = c.step(at(2.0, 0.85, 0.0, 0.10), goal, eightZones(0.10), 0.10);
+  EXPECT_EQ(out.status, NavStatus::GOAL_REACHED);
+  // pushed away beyond that: moves again
+  out = c.step(at(2.0, 0.75, 0.0, 0.15), goal, eightZones(0.15), 0.15);
+  EXPECT_EQ(out.status, NavStatus::MOVING);
+  // no goal: idle
+  out = c.step(at(2.0, 0.75, 0.0, 0.20), std::nullopt, eightZones(0.20), 0.20);
+  EXPECT_EQ(out.status, NavStatus::IDLE);
+  EXPECT_NEAR(out.v_m_s, 0.0, CMD_TOL);
+}
+
+TEST(VpfController, InvalidGoalOrStateIsRefused)
+{
+  VpfController c(VpfParams(), robot());
+  const double nan = std::nan("");
+  for (const Vec2& bad : {Vec2(nan, 1.0), Vec2(1.0, INF), Vec2(-INF, nan)})
+  {
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), bad, eightZones(0.0), 0.0);
+    EXPECT_EQ(out.status, NavStatus::STOPPED);
+    EXPECT_EQ(out.reason, StopReason::INVALID_GOAL);
+    EXPECT_NEAR(out.v_m_s, 0.0, CMD_TOL);
+    EXPECT_NEAR(out.omega_rad_s, 0.0, CMD_TOL);
+  }
+  VpfOutput out = c.step(at(nan, 0.0, 0.0, 0.0), Vec2(1.0, 0.0), eightZones(0.0), 0.0);
+  EXPECT_EQ(out.reason, StopReason::INVALID_STATE);
+  out = c.step(at(0.0, 0.0, INF, 0.0), Vec2(1.0, 0.0), eightZones(0.0), 0.0);
+  EXPECT_EQ(out.reason, StopReason::INVALID_STATE);
+  out = c.step(at(0.0, 0.0, 0.0, 0.0), Vec2(1.0, 0.0), eightZones(0.0), nan);
+  EXPECT_EQ(out.reason, StopReason::INVALID_STATE);
+  EXPECT_NEAR(out.v_m_s, 0.0, CMD_TOL);
+  // a valid goal afterwards is accepted
+  out = c.step(at(0.0, 0.0, 0.0, 0.05), Vec2(1.0, 0.0), eightZones(0.05), 0.05);
+  EXPECT_EQ(out.status, NavStatus::MOVING);
+  EXPECT_GT(out.v_m_s, 0.0);
+}
+
+TEST(VpfController, StaleOrUntrustedInputStops)
+{
+  VpfController c(VpfParams(), robot());
+  const Vec2 goal(3.0, 0.0);
+  VpfOutput out = c.step(at(0.0, 0.0, 0.0, 10.0), goal, eightZones(9.5), 10.0);  // perception 0.5 s old
+  EXPECT_EQ(out.reason, StopReason::STALE_INPUT);
+  out = c.step(at(0.0, 0.0, 0.0, 9.5), goal, eightZones(10.0), 10.0);  // odometry 0.5 s old
+  EXPECT_EQ(out.reason, StopReason::STALE_INPUT);
+  EXPECT_NEAR(out.v_m_s, 0.0, CMD_TOL);
+  hfr::Perception untrusted = eightZones(10.0);
+  untrusted.trusted = false;
+  out = c.step(at(0.0, 0.0, 0.0, 10.0), goal, untrusted, 10.0);
+  EXPECT_EQ(out.reason, StopReason::UNTRUSTED_PERCEPTION);
+  hfr::Perception nan_zone = eightZones(10.0);
+  nan_zone.zones[3].range_m = std::nan("");
+  out = c.step(at(0.0, 0.0, 0.0, 10.0), goal, nan_zone, 10.0);
+  EXPECT_EQ(out.reason, StopReason::UNTRUSTED_PERCEPTION);
+  EXPECT_NEAR(out.v_m_s, 0.0, CMD_TOL);
+  out = c.step(at(0.0, 0.0, 0.0, 10.05), goal, eightZones(10.0), 10.05);
+  EXPECT_EQ(out.status, NavStatus::MOVING);
+}
+
+TEST(VpfController, GovernorLetsTheRobotStopBeforeAnApproachingHuman)
+{
+  // For a range of human distances straight ahead, after the command settles,
+  // the commanded speed toward the human satisfies the stopping model.
+  const VpfParams params;
+  for (double clearance = 0.05; clearance <= 3.0; clearance += 0.05)
+  {
+    VpfController c(params, robot());
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + clearance, 0.0);
+    double t = 0.0;
+    const VpfOutput out = repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 60, t);
+    SCOPED_TRACE("clearance " + std::to_string(clearance));
+    EXPECT_LE(out.v_m_s, maxApproachSpeed(params.governor, clearance) + CMD_TOL);
+    if (out.v_m_s > 0.0)
+    {
+      // reaction and braking of the robot plus the human's approach fit in the gap
+      EXPECT_LE(closingDistance(params.governor, out.v_m_s), clearance - params.governor.margin_m + CMD_TOL);
+    }
+    if (clearance > 0.5)
+    {
+      EXPECT_EQ(out.speed_cap.cause, SpeedLimitCause::HUMAN_SEPARATION);
+    }
+  }
+}
+
+TEST(VpfController, UnknownZoneAheadSlowsTheRobot)
+{
+  VpfController c(VpfParams(), robot());
+  hfr::Perception p = eightZones(0.0);
+  p.zones[0].decision = hfr::ZoneClass::UNKNOWN;  // no echo: not an obstacle, but unknown
+  double t = 0.0;
+  const VpfOutput out = repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 60, t);
+  EXPECT_EQ(out.vpf_case, VpfCase::ATTRACTION_ONLY);
+  EXPECT_EQ(out.speed_cap.cause, SpeedLimitCause::UNKNOWN_ZONE);
+  EXPECT_NEAR(out.v_m_s, VpfParams().governor.unknown_speed_m_s, CMD_TOL);
+}
+
+TEST(VpfController, StuckTriggersEscapesThenStops)
+{
+  // The robot does not move (odometry stays put): no progress toward the goal.
+  const VpfParams params;
+  VpfController c(params, robot());
+  const Vec2 goal(5.0, 0.0);
+  double t = 0.0;
+  VpfOutput out;
+  int escapes = 0;
+  bool was_escaping = false;
+  for (; t < 60.0; t += DT_S)
+  {
+    out = c.step(at(0.0, 0.0, 0.0, t), goal, eightZones(t), t);
+    if (out.status == NavStatus::STOPPED) break;
+    if (out.escaping && !was_escaping)
+    {
+      ++escapes;
+      EXPECT_NEAR(out.terms.v_a.norm(), 0.0, EQ_TOL);  // attraction replaced...
+      EXPECT_NEAR(out.terms.v_escape.norm(), params.stuck.escape_speed_m_s, EQ_TOL);  // ...by the escape
+      // first escape: all free, so counter-clockwise (left); the second alternates
+      EXPECT_NEAR(out.terms.v_escape.y(), escapes == 1 ? 0.25 : -0.25, EQ_TOL);
+    }
+    was_escaping = out.escaping;
+  }
+  EXPECT_EQ(escapes, params.stuck.max_escapes);
+  EXPECT_EQ(out.status, NavStatus::STOPPED);
+  EXPECT_EQ(out.reason, StopReason::STUCK);
+  EXPECT_EQ(out.stuck, StuckKind::NO_PROGRESS);
+  // windows: 8 s, escape 3 s, 8 s, escape 3 s, 8 s
+  EXPECT_NEAR(t, 3 * params.stuck.progress_window_s + 2 * params.stuck.escape_time_s, 0.2);
+  // latched until the goal changes
+  out = c.step(at(0.0, 0.0, 0.0, t + DT_S), goal, eightZones(t + DT_S), t + DT_S);
+  EXPECT_EQ(out.reason, StopReason::STUCK);
+  out = c.step(at(0.0, 0.0, 0.0, t + 2 * DT_S), Vec2(0.0, 5.0), eightZones(t + 2 * DT_S), t + 2 * DT_S);
+  EXPECT_EQ(out.status, NavStatus::MOVING);
+}
+
+TEST(VpfController, StuckWithoutEscapeStopsAtOnce)
+{
+  VpfParams params;
+  params.stuck.escape_enabled = false;
+  VpfController c(params, robot());
+  double t = 0.0;
+  VpfOutput out;
+  for (; t < 20.0 && out.status != NavStatus::STOPPED; t += DT_S)
+    out = c.step(at(0.0, 0.0, 0.0, t), Vec2(5.0, 0.0), eightZones(t), t);
+  EXPECT_EQ(out.reason, StopReason::STUCK);
+  EXPECT_NEAR(t, params.stuck.progress_window_s, 0.2);
+  // disabled detection never stops
+  params.stuck.enabled = false;
+  VpfController off(params, robot());
+  t = 0.0;
+  out = repeat(off, at(0.0, 0.0, 0.0, 0.0), Vec2(5.0, 0.0), eightZones(0.0), 600, t);
+  EXPECT_EQ(out.status, NavStatus::MOVING);
+}
+
+TEST(VpfController, GnronScalesObstacleTermsNearTheGoalOnly)
+{
+  hfr::Perception p = eightZones(0.0);
+  put(p, hfr::ZoneClass::OBJECT, 0.6, PI / 2.0);  // on the left, clearance 0.4
+  VpfController c(VpfParams(), robot());
+  // d_goal 0.5 m: scale (0.5 / 1.0)^2 = 0.25; eq. 8: 0.5 / 0.4 e^-1 = 0.459849301464303
+  VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), Vec2(0.5, 0.0), p, 0.0);
+  EXPECT_NEAR(out.gnron_scale, 0.25, EQ_TOL);
+  EXPECT_NEAR(out.terms.v_rep.norm(), 0.11496232536607573, EQ_TOL);
+  VpfParams off;
+  off.gnron.enabled = false;
+  VpfController paper(off, robot());
+  out = paper.step(at(0.0, 0.0, 0.0, 0.0), Vec2(0.5, 0.0), p, 0.0);
+  EXPECT_NEAR(out.gnron_scale, 1.0, EQ_TOL);
+  EXPECT_NEAR(out.terms.v_rep.norm(), 0.4598493014643029, EQ_TOL);
+  // human terms are never scaled: 0.7 / 0.1 e^-0.25 = 5.451605481499834
+  hfr::Perception h = eightZones(0.0);
+  put(h, hfr::ZoneClass::HUMAN, 0.3, PI / 2.0);
+  VpfController c2(VpfParams(), robot());
+  out = c2.step(at(0.0, 0.0, 0.0, 0.0), Vec2(0.5, 0.0), h, 0.0);
+  EXPECT_NEAR(out.terms.v_rep_human.norm(), 5.451605481499834, EQ_TOL);
+}
+
+TEST(VpfController, GnronKeepsAGoalNextToAWallReachable)
+{
+  // Goal 0.40 m in front of a wall (0.20 m clearance for the robot body there).
+  const double wall_x = 2.0;
+  const Vec2 goal(wall_x - 0.40, 0.0);
+  const VpfOutput with = driveToGoalNearWall(VpfParams(), goal, wall_x, 30.0);
+  EXPECT_EQ(with.status, NavStatus::GOAL_REACHED);
+  VpfParams paper;
+  paper.gnron.enabled = false;
+  paper.stuck.enabled = false;
+  const VpfOutput without = driveToGoalNearWall(paper, goal, wall_x, 30.0);
+  // the paper's field alone circles short of it (V_rep and V_rot outweigh V_a there)
+  EXPECT_NE(without.status, NavStatus::GOAL_REACHED);
+  EXPECT_GT(without.d_goal_m, VpfParams().goal_tolerance_m);
+}
+
+TEST(VpfController, ConstructorRejectsInvalidParams)
+{
+  VpfParams p;
+  p.human_zone.zone.radius_m = 0.1;
+  p.limits.max_speed_m_s = -1.0;
+  EXPECT_THROW(VpfController(p, robot()), std::invalid_argument);
+  EXPECT_NO_THROW(VpfController(VpfParams(), robot()));
+  EXPECT_STREQ(toString(StopReason::UNTRUSTED_PERCEPTION), "UNTRUSTED_PERCEPTION");
+  EXPECT_STREQ(toString(NavStatus::GOAL_REACHED), "GOAL_REACHED");
+  EXPECT_STREQ(toString(VpfCase::HUMAN), "HUMAN");
+}

@@ -1,0 +1,93 @@
+// The VpfParams YAML loader: overrides, defaults, strictness, validation.
+#include "human_friendly_robot/config/vpf_params_yaml.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace hfr;
+
+namespace {
+
+constexpr double EQ_TOL = 1e-12;  // parsed decimals, no arithmetic
+
+std::string allErrors(const config::ConfigError& e)
+{
+  std::string s;
+  for (const std::string& i : e.errors()) s += i + "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(VpfParamsYaml, ReadsNestedKeysAndKeepsDefaults)
+{
+  const YAML::Node root = YAML::Load(R"(
+vpf:
+  goal_tolerance_m: 0.15
+  field: {human_gain: 0.9, obstacle_zone: {radius_m: 0.8, half_angle_rad: 2.0}}
+  human_zone: {zone: {radius_m: 0.35}}
+  limits: {max_speed_m_s: 0.4}
+  governor: {enabled: false, human_speed_m_s: 2.0}
+  stuck: {oscillation_flips: 8, escape_enabled: false}
+  gnron: {exponent: 1.5}
+robot: {radius_m: 0.2}
+)");
+  const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
+  EXPECT_NEAR(p.goal_tolerance_m, 0.15, EQ_TOL);
+  EXPECT_NEAR(p.field.human_gain, 0.9, EQ_TOL);
+  EXPECT_NEAR(p.field.obstacle_gain, 0.5, EQ_TOL);  // default kept
+  EXPECT_NEAR(p.field.obstacle_zone.radius_m, 0.8, EQ_TOL);
+  EXPECT_NEAR(p.field.obstacle_zone.half_angle_rad, 2.0, EQ_TOL);
+  EXPECT_NEAR(p.human_zone.zone.radius_m, 0.35, EQ_TOL);
+  EXPECT_NEAR(p.limits.max_speed_m_s, 0.4, EQ_TOL);
+  EXPECT_FALSE(p.governor.enabled);
+  EXPECT_NEAR(p.governor.human_speed_m_s, 2.0, EQ_TOL);
+  EXPECT_EQ(p.stuck.oscillation_flips, 8);
+  EXPECT_FALSE(p.stuck.escape_enabled);
+  EXPECT_NEAR(p.gnron.exponent, 1.5, EQ_TOL);
+}
+
+TEST(VpfParamsYaml, EmptyGivesDefaults)
+{
+  const control::VpfParams p = config::loadVpfParams(YAML::Load("{}"), "empty", RobotConfig::reference());
+  EXPECT_NEAR(p.human_zone.zone.radius_m, 0.30, EQ_TOL);
+  EXPECT_NEAR(p.field.goal_radius_m, 0.4, EQ_TOL);
+}
+
+TEST(VpfParamsYaml, ReportsEveryProblemWithSourceAndKey)
+{
+  const YAML::Node root = YAML::Load(R"(
+vpf:
+  goal_tolerance_m: fast
+  field: {human_gain: 0.7, typo_key: 1}
+  human_zone: {zone: {radius_m: 0.2}}
+  governor: {enabled: yes}
+)");
+  try
+  {
+    config::loadVpfParams(root, "vpf.yaml", RobotConfig::reference());
+    FAIL() << "expected a ConfigError";
+  }
+  catch (const config::ConfigError& e)
+  {
+    const std::string all = allErrors(e);
+    EXPECT_EQ(e.errors().size(), 4u) << all;
+    EXPECT_NE(all.find("vpf.yaml: vpf.goal_tolerance_m: expected a number"), std::string::npos) << all;
+    EXPECT_NE(all.find("vpf.field.typo_key: unknown key"), std::string::npos) << all;
+    EXPECT_NE(all.find("vpf.governor.enabled: expected true or false"), std::string::npos) << all;
+    // the worst-case check names both radii
+    EXPECT_NE(all.find("0.200 m is smaller than the worst-case human zone r_0 = 0.299 m"), std::string::npos) << all;
+  }
+}
+
+TEST(VpfParamsYaml, ReadWithoutRobotSkipsTheRobotChecks)
+{
+  config::ReadErrors errors{"node", {}};
+  config::YamlReader r(YAML::Load("{human_zone: {zone: {radius_m: 0.2}}, limits: {max_speed_m_s: -1}}"), "vpf",
+                       errors);
+  control::VpfParams p;
+  config::read(r, p);
+  ASSERT_EQ(errors.items.size(), 1u) << errors.joined();
+  EXPECT_NE(errors.items[0].find("limits.max_speed_m_s must be > 0"), std::string::npos);
+}

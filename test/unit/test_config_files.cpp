@@ -1,0 +1,54 @@
+// The shipped config/*.yaml files load without a single error, and robot.yaml
+// describes the same robot as RobotConfig::reference() (no drift between the
+// defaults in code and the file users edit).
+#include "human_friendly_robot/config/fusion_params_yaml.h"
+#include "human_friendly_robot/config/robot_config_yaml.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+constexpr double YAML_ROUNDING_M = 1e-6;  // robot.yaml spells positions with 6 decimals
+
+YAML::Node load(const std::string& name)
+{
+  const std::string file = std::string(HFR_SOURCE_DIR) + "/config/" + name;
+  hfr::config::ReadErrors errors{file, {}};
+  YAML::Node root = hfr::config::loadFile(file, errors);
+  EXPECT_TRUE(errors.empty()) << errors.joined();
+  return root;
+}
+
+}  // namespace
+
+TEST(ConfigFiles, RobotYamlIsTheReferenceRobot)
+{
+  const hfr::RobotConfig file = hfr::config::loadRobotConfig(load("robot.yaml"), "robot.yaml");
+  const hfr::RobotConfig ref = hfr::RobotConfig::reference();
+  EXPECT_NEAR(file.radius_m, ref.radius_m, YAML_ROUNDING_M);
+  EXPECT_NEAR(file.drive.wheel_radius_m, ref.drive.wheel_radius_m, YAML_ROUNDING_M);
+  EXPECT_NEAR(file.drive.wheel_separation_m, ref.drive.wheel_separation_m, YAML_ROUNDING_M);
+  EXPECT_EQ(file.drive.ticks_per_rev, ref.drive.ticks_per_rev);
+  ASSERT_EQ(file.sonars.size(), ref.sonars.size());
+  for (size_t i = 0; i < ref.sonars.size(); ++i)
+  {
+    EXPECT_EQ(file.sonars[i].frame_id, ref.sonars[i].frame_id);
+    EXPECT_NEAR(file.sonars[i].x_m, ref.sonars[i].x_m, YAML_ROUNDING_M) << i;
+    EXPECT_NEAR(file.sonars[i].y_m, ref.sonars[i].y_m, YAML_ROUNDING_M) << i;
+    EXPECT_NEAR(file.sonars[i].yaw_rad, ref.sonars[i].yaw_rad, YAML_ROUNDING_M) << i;
+    EXPECT_NEAR(file.sonars[i].fov_rad, ref.sonars[i].fov_rad, YAML_ROUNDING_M) << i;
+    EXPECT_NEAR(file.sonars[i].max_range_m, ref.sonars[i].max_range_m, YAML_ROUNDING_M) << i;
+  }
+  ASSERT_EQ(file.pirs.size(), ref.pirs.size());
+  for (size_t j = 0; j < ref.pirs.size(); ++j)
+  {
+    EXPECT_EQ(file.pirs[j].frame_id, ref.pirs[j].frame_id);
+    EXPECT_NEAR(file.pirs[j].yaw_rad, ref.pirs[j].yaw_rad, YAML_ROUNDING_M) << j;
+    EXPECT_NEAR(file.pirs[j].fov_rad, ref.pirs[j].fov_rad, YAML_ROUNDING_M) << j;
+  }
+}
+
+TEST(ConfigFiles, FusionYamlLoads)
+{
+  EXPECT_NO_THROW(hfr::config::loadFusionParams(load("fusion.yaml"), "fusion.yaml"));
+}
