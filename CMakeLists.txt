@@ -216,9 +216,11 @@ if(CATKIN_ENABLE_TESTING)
 
   # LCM tests: they send datagrams, so the test command runs them inside the
   # private network namespace (scripts/netns); each refuses to run outside it.
-  add_executable(lcm_test_peer test/lcm/lcm_test_peer.cpp test/lcm/netns_guard.cpp)
-  target_include_directories(lcm_test_peer PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
-  target_link_libraries(lcm_test_peer hfr_lcm_types)
+  add_library(hfr_test_support STATIC test/lcm/netns_guard.cpp test/lcm/process.cpp)
+  target_include_directories(hfr_test_support PUBLIC ${PROJECT_SOURCE_DIR}/test/lcm)
+  target_compile_options(hfr_test_support PRIVATE ${HFR_WARNINGS})
+  add_executable(lcm_test_peer test/lcm/lcm_test_peer.cpp)
+  target_link_libraries(lcm_test_peer hfr_test_support hfr_lcm_types)
   target_compile_options(lcm_test_peer PRIVATE ${HFR_WARNINGS})
   set(HFR_SPY_PROBE_JAR ${CMAKE_CURRENT_BINARY_DIR}/spy_probe.jar)
   add_custom_command(OUTPUT ${HFR_SPY_PROBE_JAR}
@@ -228,10 +230,8 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND ${Java_JAR_EXECUTABLE} cf ${HFR_SPY_PROBE_JAR} -C ${CMAKE_CURRENT_BINARY_DIR}/spy_probe .
     DEPENDS ${PROJECT_SOURCE_DIR}/test/lcm/SpyProbe.java COMMENT "javac SpyProbe")
   add_custom_target(hfr_spy_probe DEPENDS ${HFR_SPY_PROBE_JAR})
-  catkin_add_gtest(test_lcm test/lcm/test_lcm_roundtrip.cpp test/lcm/test_lcm_c99.cpp
-    test/lcm/test_lcm_spy.cpp test/lcm/netns_guard.cpp test/lcm/process.cpp)
-  target_include_directories(test_lcm PRIVATE ${PROJECT_SOURCE_DIR}/test/lcm)
-  target_link_libraries(test_lcm hfr_lcm_types gtest_main)
+  catkin_add_gtest(test_lcm test/lcm/test_lcm_roundtrip.cpp test/lcm/test_lcm_c99.cpp test/lcm/test_lcm_spy.cpp)
+  target_link_libraries(test_lcm hfr_test_support hfr_lcm_types gtest_main)
   target_compile_definitions(test_lcm PRIVATE ${HFR_TEST_DEFS}
     HFR_LCM_TEST_PEER="$<TARGET_FILE:lcm_test_peer>" HFR_SPY_PROBE_JAR="${HFR_SPY_PROBE_JAR}")
   target_compile_options(test_lcm PRIVATE ${HFR_WARNINGS})
@@ -243,7 +243,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(_node_src ${HFR_ROSTEST_NODES})
     get_filename_component(_node ${_node_src} NAME_WE)
     add_executable(${_node} ${_node_src})
-    target_link_libraries(${_node} hfr_nodelets ${GTEST_LIBRARIES})  # own main(): ros::init
+    target_link_libraries(${_node} hfr_nodelets hfr_test_support ${GTEST_LIBRARIES})  # own main(): ros::init
     target_compile_options(${_node} PRIVATE ${HFR_WARNINGS})
     add_dependencies(${_node} ${PROJECT_NAME}_generate_messages_cpp)
     list(APPEND HFR_ROSTEST_TARGETS ${_node})

@@ -12,4 +12,10 @@
       odom and tf.
     </description>
   </class>
+  <class name="human_friendly_robot/VpfNodelet" type="hfr::VpfNodelet" base_class_type="nodelet::Nodelet">
+    <description>
+      Velocity potential field controller with human priority: one cmd_vel per
+      human_zones, navigation_status, velocity-term markers.
+    </description>
+  </class>
 </library>

@@ -82,4 +82,48 @@ void zoneMarkers(const Perception& perception, const std_msgs::Header& header,
   }
 }
 
+void vpfMarkers(const control::VpfTerms& terms, const std_msgs::Header& header,
+                visualization_msgs::MarkerArray& markers)
+{
+  struct Term
+  {
+    const Vec2* v;
+    float r, g, b;
+  };
+  const Term list[] = {{&terms.v_a, 0.1f, 0.3f, 0.9f},         {&terms.v_rep, 0.5f, 0.5f, 0.5f},
+                       {&terms.v_rep_human, 0.9f, 0.1f, 0.1f}, {&terms.v_rot, 1.0f, 0.6f, 0.0f},
+                       {&terms.v_rot_human, 1.0f, 0.4f, 0.0f}, {&terms.v_escape, 0.6f, 0.2f, 0.8f},
+                       {&terms.v_sum, 0.0f, 0.0f, 0.0f}};
+  markers.markers.clear();
+  int id = 0;
+  for (const Term& t : list)
+  {
+    visualization_msgs::Marker m;
+    m.header = header;
+    m.ns = "vpf";
+    m.id = id++;
+    m.type = visualization_msgs::Marker::ARROW;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = 0.03;  // shaft diameter
+    m.scale.y = 0.06;  // head diameter
+    m.color.r = t.r;
+    m.color.g = t.g;
+    m.color.b = t.b;
+    m.color.a = 1.0f;
+    if (t.v->norm() < 1e-6 || !t.v->allFinite())
+    {
+      m.action = visualization_msgs::Marker::DELETE;
+    }
+    else
+    {
+      m.action = visualization_msgs::Marker::ADD;
+      geometry_msgs::Point from, to;
+      to.x = t.v->x();
+      to.y = t.v->y();
+      m.points = {from, to};
+    }
+    markers.markers.push_back(m);
+  }
+}
+
 }  // namespace hfr

@@ -2,7 +2,9 @@
 // describes the same robot as RobotConfig::reference() (no drift between the
 // defaults in code and the file users edit).
 #include "human_friendly_robot/config/fusion_params_yaml.h"
+#include "human_friendly_robot/config/bridge_params_yaml.h"
 #include "human_friendly_robot/config/robot_config_yaml.h"
+#include "human_friendly_robot/config/vpf_params_yaml.h"
 
 #include <gtest/gtest.h>
 
@@ -51,4 +53,21 @@ TEST(ConfigFiles, RobotYamlIsTheReferenceRobot)
 TEST(ConfigFiles, FusionYamlLoads)
 {
   EXPECT_NO_THROW(hfr::config::loadFusionParams(load("fusion.yaml"), "fusion.yaml"));
+}
+
+TEST(ConfigFiles, VpfYamlLoadsForTheReferenceRobot)
+{
+  EXPECT_NO_THROW(hfr::config::loadVpfParams(load("vpf.yaml"), "vpf.yaml", hfr::RobotConfig::reference()));
+}
+
+TEST(ConfigFiles, BridgeYamlLoads)
+{
+  hfr::config::ReadErrors errors{"bridge.yaml", {}};
+  hfr::config::YamlReader top(load("bridge.yaml"), "", errors);
+  hfr::bridge::BridgeParams p;
+  hfr::config::YamlReader r = top.child("bridge", true);
+  hfr::config::read(r, p);
+  top.finish();
+  EXPECT_TRUE(errors.empty()) << errors.joined();
+  EXPECT_NE(p.lcm_url.find("ttl=0"), std::string::npos);
 }

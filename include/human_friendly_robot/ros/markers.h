@@ -3,6 +3,7 @@
 #pragma once
 
 #include "human_friendly_robot/common/perception.h"
+#include "human_friendly_robot/control/vpf_controller.h"
 
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -15,5 +16,11 @@ namespace hfr {
 /// (namespace "echoes"). Untrusted perception draws every zone UNKNOWN.
 void zoneMarkers(const Perception& perception, const std_msgs::Header& header,
                  visualization_msgs::MarkerArray& markers);
+
+/// One arrow per VPF term from the base_link origin (namespace "vpf", 1 m per
+/// m/s): V_a blue, V_rep grey, V_rephuman red, V_rot/V_roth orange, escape
+/// purple, V_sum black. Zero terms are deleted.
+void vpfMarkers(const control::VpfTerms& terms, const std_msgs::Header& header,
+                visualization_msgs::MarkerArray& markers);
 
 }  // namespace hfr

@@ -1,0 +1,72 @@
+/// @file vpf_ros.h
+/// ROS wrapper of the VPF controller: one cmd_vel per `human_zones` message.
+///
+/// Subscribed: `move_base_simple/goal` (geometry_msgs/PoseStamped, any frame tf
+/// can transform to odom), `odom` (nav_msgs/Odometry), `human_zones`.
+/// Published: `cmd_vel` (geometry_msgs/Twist), `navigation_status`
+/// (NavigationStatus), `visualization` (MarkerArray of the velocity terms),
+/// `diagnostics`.
+/// Private parameters: `robot` (config/robot.yaml), `vpf` (config/vpf.yaml).
+/// A steady-clock timer publishes a zero command and STOPPED(stale input)
+/// when human_zones stop arriving for vpf/max_input_age_s.
+#pragma once
+
+#include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/control/vpf_controller.h"
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <human_friendly_robot/HumanZones.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace hfr {
+
+class VpfRos
+{
+public:
+  /// Loads and validates the parameters (logs each problem and throws config::ConfigError).
+  VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  void onGoal(const geometry_msgs::PoseStampedConstPtr& msg);
+  void onOdom(const nav_msgs::OdometryConstPtr& msg);
+  void onZones(const human_friendly_robot::HumanZonesConstPtr& msg);
+  void onStaleCheck(const ros::SteadyTimerEvent& event);
+  void publish(const control::VpfOutput& out, const std::string& message);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  ros::NodeHandle nh_;
+  RobotConfig robot_;
+  std::unique_ptr<control::VpfController> controller_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+
+  std::optional<Vec2> goal_odom_;           // NaN inside when the last goal was refused
+  std::string goal_problem_;
+  control::RobotState state_;
+  bool has_odom_ = false;
+  ros::SteadyTime last_zones_;
+  bool stale_reported_ = false;
+  control::VpfOutput last_;
+  uint64_t steps_ = 0;
+  uint64_t refused_goals_ = 0;
+  uint64_t stale_stops_ = 0;
+
+  ros::Subscriber goal_sub_;
+  ros::Subscriber odom_sub_;
+  ros::Subscriber zones_sub_;
+  ros::Publisher cmd_pub_;
+  ros::Publisher status_pub_;
+  ros::Publisher markers_pub_;
+  ros::SteadyTimer stale_timer_;
+  diagnostic_updater::Updater updater_;
+};
+
+}  // namespace hfr

@@ -1,0 +1,16 @@
+<!-- The LCM bridge nodelet in an existing nodelet manager. -->
+<launch>
+  <arg name="manager" default="hfr_manager" doc="nodelet manager to load into"/>
+  <arg name="robot_config" default="$(find human_friendly_robot)/config/robot.yaml"/>
+  <arg name="bridge_config" default="$(find human_friendly_robot)/config/bridge.yaml"/>
+  <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"
+       doc="udpm on the robot (keep ttl=0), file:///path.log to replay a log"/>
+
+  <!-- no bond: Debian's bondcpp crashes the manager at teardown (boost::lock_error) -->
+  <node pkg="nodelet" type="nodelet" name="lcm_bridge" required="true" output="screen"
+        args="load human_friendly_robot/BridgeNodelet $(arg manager) --no-bond">
+    <rosparam command="load" file="$(arg robot_config)"/>
+    <rosparam command="load" file="$(arg bridge_config)"/>
+    <param name="bridge/lcm_url" value="$(arg lcm_url)"/>
+  </node>
+</launch>

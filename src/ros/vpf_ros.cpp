@@ -1,0 +1,190 @@
+#include "human_friendly_robot/ros/vpf_ros.h"
+
+#include "human_friendly_robot/config/robot_config_yaml.h"
+#include "human_friendly_robot/config/vpf_params_yaml.h"
+#include "human_friendly_robot/ros/conversions.h"
+#include "human_friendly_robot/ros/markers.h"
+#include "human_friendly_robot/ros/params.h"
+
+#include <geometry_msgs/Twist.h>
+#include <human_friendly_robot/NavigationStatus.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <limits>
+
+namespace hfr {
+
+namespace {
+
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+bool finite(const geometry_msgs::Pose& p)
+{
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
+         std::isfinite(p.orientation.x) && std::isfinite(p.orientation.y) && std::isfinite(p.orientation.z) &&
+         std::isfinite(p.orientation.w);
+}
+
+}  // namespace
+
+VpfRos::VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), tf_listener_(tf_buffer_, nh), updater_(nh, pnh)
+{
+  control::VpfParams params;
+  robot_ = RobotConfig::reference();
+  loadParams(pnh, [&](config::YamlReader& r) {
+    config::YamlReader robot = r.child("robot");
+    config::read(robot, robot_);
+    config::YamlReader vpf = r.child("vpf");
+    config::read(vpf, params, robot_);
+    r.finish();
+  });
+  controller_ = std::make_unique<control::VpfController>(params, robot_);
+  const control::HumanZoneModel& hz = controller_->humanZoneModel();
+  ROS_INFO_STREAM("vpf: worst-case human zone r_0 = " << hz.radius_m << " m, configured A0 radius "
+                                                      << params.human_zone.zone.radius_m << " m");
+
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  status_pub_ = nh_.advertise<human_friendly_robot::NavigationStatus>("navigation_status", 10, true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("visualization", 2);
+  goal_sub_ = nh_.subscribe("move_base_simple/goal", 5, &VpfRos::onGoal, this);
+  odom_sub_ = nh_.subscribe("odom", 20, &VpfRos::onOdom, this, ros::TransportHints().tcpNoDelay());
+  zones_sub_ = nh_.subscribe("human_zones", 10, &VpfRos::onZones, this, ros::TransportHints().tcpNoDelay());
+  updater_.setHardwareID("vpf");
+  updater_.add("vpf controller", this, &VpfRos::diagnose);
+  last_zones_ = ros::SteadyTime::now();
+  stale_timer_ = nh_.createSteadyTimer(ros::WallDuration(params.max_input_age_s / 2.0), &VpfRos::onStaleCheck, this);
+}
+
+void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
+{
+  goal_problem_.clear();
+  if (!finite(msg->pose))
+  {
+    goal_problem_ = "goal refused: NaN or inf in the pose";
+  }
+  else
+  {
+    try
+    {
+      geometry_msgs::PoseStamped in = *msg;
+      in.header.stamp = ros::Time(0);  // latest transform: goals are static in the world
+      const geometry_msgs::PoseStamped goal =
+          tf_buffer_.transform(in, robot_.odom_frame, ros::Duration(0.5));
+      goal_odom_ = Vec2(goal.pose.position.x, goal.pose.position.y);
+      ROS_INFO_STREAM("vpf: new goal (" << goal.pose.position.x << ", " << goal.pose.position.y << ") in "
+                                        << robot_.odom_frame);
+      return;
+    }
+    catch (const tf2::TransformException& e)
+    {
+      goal_problem_ = "goal refused: cannot transform from frame '" + msg->header.frame_id + "' to '" +
+                      robot_.odom_frame + "': " + e.what();
+    }
+  }
+  // A refused goal stops the robot (the core answers STOPPED(invalid goal))
+  // rather than letting it drive on toward an older one.
+  ++refused_goals_;
+  goal_odom_ = Vec2(NaN, NaN);
+  ROS_ERROR_STREAM("vpf: " << goal_problem_);
+}
+
+void VpfRos::onOdom(const nav_msgs::OdometryConstPtr& msg)
+{
+  const geometry_msgs::Quaternion& q = msg->pose.pose.orientation;
+  state_.stamp_s = msg->header.stamp.toSec();
+  state_.pose.x_m = msg->pose.pose.position.x;
+  state_.pose.y_m = msg->pose.pose.position.y;
+  state_.pose.yaw_rad = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  state_.v_m_s = msg->twist.twist.linear.x;
+  state_.omega_rad_s = msg->twist.twist.angular.z;
+  has_odom_ = true;
+}
+
+void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
+{
+  last_zones_ = ros::SteadyTime::now();
+  stale_reported_ = false;
+  control::RobotState state = state_;
+  if (!has_odom_) state.stamp_s = -1e9;  // no odometry yet: the core reports stale input
+  const control::VpfOutput out = controller_->step(state, goal_odom_, fromMsg(*msg), ros::Time::now().toSec());
+  ++steps_;
+  publish(out, goal_problem_);
+}
+
+void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
+{
+  const double age_s = (ros::SteadyTime::now() - last_zones_).toSec();
+  if (age_s <= controller_->params().max_input_age_s) return;
+  if (!stale_reported_) ++stale_stops_;
+  stale_reported_ = true;
+  control::VpfOutput out;
+  out.status = control::NavStatus::STOPPED;
+  out.reason = control::StopReason::STALE_INPUT;
+  char text[96];
+  std::snprintf(text, sizeof(text), "no human_zones for %.2f s", age_s);
+  publish(out, text);
+}
+
+void VpfRos::publish(const control::VpfOutput& out, const std::string& message)
+{
+  last_ = out;
+  auto cmd = boost::make_shared<geometry_msgs::Twist>();
+  cmd->linear.x = out.v_m_s;
+  cmd->angular.z = out.omega_rad_s;
+  cmd_pub_.publish(boost::shared_ptr<const geometry_msgs::Twist>(cmd));
+
+  auto status = boost::make_shared<human_friendly_robot::NavigationStatus>();
+  status->header.stamp = ros::Time::now();
+  status->header.frame_id = robot_.base_frame;
+  status->state = static_cast<uint8_t>(out.status);
+  status->reason = static_cast<uint8_t>(out.reason);
+  status->vpf_case = control::toString(out.vpf_case);
+  std::string text = control::toString(out.status);
+  if (out.status == control::NavStatus::STOPPED) text += std::string(" (") + control::toString(out.reason) + ")";
+  if (!message.empty()) text += ": " + message;
+  status->message = text;
+  if (goal_odom_)
+  {
+    status->goal.header.frame_id = robot_.odom_frame;
+    status->goal.pose.position.x = goal_odom_->x();
+    status->goal.pose.position.y = goal_odom_->y();
+    status->goal.pose.orientation.w = 1.0;
+  }
+  status->distance_to_goal_m = out.d_goal_m;
+  status->speed_cap_m_s = out.speed_cap.max_forward_m_s;
+  status_pub_.publish(boost::shared_ptr<const human_friendly_robot::NavigationStatus>(status));
+
+  if (markers_pub_.getNumSubscribers() > 0)
+  {
+    std_msgs::Header header;
+    header.stamp = ros::Time::now();
+    header.frame_id = robot_.base_frame;
+    auto markers = boost::make_shared<visualization_msgs::MarkerArray>();
+    vpfMarkers(out.terms, header, *markers);
+    markers_pub_.publish(boost::shared_ptr<const visualization_msgs::MarkerArray>(markers));
+  }
+  updater_.update();
+}
+
+void VpfRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  using diagnostic_msgs::DiagnosticStatus;
+  if (last_.status == control::NavStatus::STOPPED)
+    status.summary(DiagnosticStatus::WARN, std::string("stopped: ") + control::toString(last_.reason));
+  else
+    status.summary(DiagnosticStatus::OK, control::toString(last_.status));
+  status.add("steps", steps_);
+  status.add("refused goals", refused_goals_);
+  status.add("stale stops", stale_stops_);
+  status.add("eq. 11 case", control::toString(last_.vpf_case));
+  status.addf("distance to goal [m]", "%.3f", last_.d_goal_m);
+  status.addf("human clearance [m]", "%.3f", last_.human_clearance_m);
+  status.addf("obstacle clearance [m]", "%.3f", last_.obstacle_clearance_m);
+  status.addf("speed cap [m/s]", "%.3f", last_.speed_cap.max_forward_m_s);
+  status.add("last goal problem", goal_problem_);
+}
+
+}  // namespace hfr
