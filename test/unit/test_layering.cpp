@@ -64,7 +64,42 @@ std::vector<std::string> violations(const std::vector<std::string>& files)
   return out;
 }
 
+/// Files among @p files whose includes match @p pattern, except those whose
+/// path matches @p allowed.
+std::vector<std::string> includesOutside(const std::vector<std::string>& files, const std::regex& pattern,
+                                         const std::regex& allowed)
+{
+  std::vector<std::string> out;
+  for (const auto& f : files)
+  {
+    if (std::regex_search(f, allowed)) continue;
+    std::ifstream in(f);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+      if (std::regex_search(line, pattern)) out.push_back(f + ":" + std::to_string(n) + ": " + line);
+  }
+  return out;
+}
+
 }  // namespace
+
+TEST(Layering, OpenCvOnlyInRendering)
+{
+  const std::regex opencv(R"(^\s*#\s*include\s*[<"]opencv)");
+  const std::regex renderer(R"(/sim/render[^/]*$)");
+  std::string report;
+  for (const auto& v : includesOutside(coreFiles(HFR_SOURCE_DIR), opencv, renderer)) report += v + "\n";
+  EXPECT_TRUE(report.empty()) << "OpenCV outside sim/render*:\n" << report;
+}
+
+TEST(Layering, LcmOnlyInTheBridge)
+{
+  const std::regex lcm(R"(^\s*#\s*include\s*[<"](lcm/|hfr_lcm/))");
+  const std::regex bridge(R"(/bridge/[^/]*$)");
+  std::string report;
+  for (const auto& v : includesOutside(coreFiles(HFR_SOURCE_DIR), lcm, bridge)) report += v + "\n";
+  EXPECT_TRUE(report.empty()) << "LCM outside bridge/:\n" << report;
+}
 
 TEST(Layering, CoreFoldersIncludeNoRosHeaders)
 {

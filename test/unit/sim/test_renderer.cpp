@@ -1,0 +1,150 @@
+// Rendered frames checked by pixel: the robot, a human, obstacles where they are.
+#include "human_friendly_robot/sim/renderer.h"
+#include "human_friendly_robot/sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+using namespace hfr;
+using namespace hfr::sim;
+
+namespace {
+
+constexpr int COLOUR_TOL = 12;  // per channel, for anti-aliased fills
+
+bool near(const Rgb& a, const Rgb& b)
+{
+  return std::abs(a.r - b.r) <= COLOUR_TOL && std::abs(a.g - b.g) <= COLOUR_TOL && std::abs(a.b - b.b) <= COLOUR_TOL;
+}
+
+std::string show(const Rgb& c)
+{
+  return "(" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ")";
+}
+
+Scenario scene()
+{
+  Scenario s;
+  s.name = "render_test";
+  s.world_size_m = Vec2(8.0, 6.0);
+  s.robot_start = Pose2{2.0, 3.0, 0.0};
+  s.goal_m = Vec2(7.0, 1.0);
+  HumanSpec h;
+  h.start_m = Vec2(5.0, 4.0);
+  h.radius_m = 0.25;
+  h.speed_m_s = 0.5;
+  h.waypoints_m = {Vec2(5.0, 5.0)};  // walking up: the red marker sits above the centre
+  s.humans.push_back(h);
+  ObstacleSpec box;
+  box.type = ObstacleType::BOX;
+  box.box = Box{Vec2(4.0, 1.0), Vec2(1.0, 0.4), 0.0};
+  s.obstacles.push_back(box);
+  return s;
+}
+
+long fileSize(const std::string& f)
+{
+  std::ifstream in(f, std::ios::binary | std::ios::ate);
+  return in ? static_cast<long>(in.tellg()) : -1;
+}
+
+}  // namespace
+
+TEST(Renderer, RobotHumanAndObstacleAreDrawnWhereTheyAre)
+{
+  Simulator sim(scene(), RobotConfig::reference());
+  sim.runToNextSensorFrame();
+  RenderParams p;
+  p.text = false;
+  Renderer r(sim.scenario().world_size_m, p);
+  EXPECT_EQ(r.width(), 8 * 80 + 2 * p.margin_px);
+  EXPECT_EQ(r.height(), 6 * 80 + 2 * p.margin_px);
+  r.render(sim);
+
+  const Pose2 robot = sim.robotPose();
+  const Pixel rc = r.toPixel(robot.position());
+  EXPECT_TRUE(near(r.pixel(rc.col, rc.row), colour::ROBOT_POLYGON)) << show(r.pixel(rc.col, rc.row));
+  // The body disc shows beside the polygon, at 0.85 of the radius to the side.
+  const Pixel side = r.toPixel(robot.toParent(Vec2(-0.1, 0.17)));
+  EXPECT_TRUE(near(r.pixel(side.col, side.row), colour::ROBOT_BODY)) << show(r.pixel(side.col, side.row));
+
+  const HumanState& h = sim.world().humans()[0];
+  const Pixel body = r.toPixel(h.position_m - Vec2(0.0, 0.12));
+  EXPECT_TRUE(near(r.pixel(body.col, body.row), colour::HUMAN)) << show(r.pixel(body.col, body.row));
+  const Pixel marker = r.toPixel(h.position_m + Vec2(0.0, 0.6 * h.radius_m));
+  EXPECT_TRUE(near(r.pixel(marker.col, marker.row), colour::HUMAN_MARKER)) << show(r.pixel(marker.col, marker.row));
+
+  const Pixel obstacle = r.toPixel(Vec2(4.0, 1.0));
+  EXPECT_TRUE(near(r.pixel(obstacle.col, obstacle.row), colour::OBSTACLE));
+  const Pixel empty = r.toPixel(Vec2(7.0, 5.0));
+  EXPECT_TRUE(near(r.pixel(empty.col, empty.row), colour::BACKGROUND)) << show(r.pixel(empty.col, empty.row));
+  const Pixel goal = r.toPixel(sim.scenario().goal_m);
+  EXPECT_TRUE(near(r.pixel(goal.col, goal.row), colour::GOAL)) << "goal cross";
+  // Up is +y in the world.
+  EXPECT_LT(r.toPixel(Vec2(1.0, 5.0)).row, r.toPixel(Vec2(1.0, 1.0)).row);
+}
+
+TEST(Renderer, ZonesAreColouredFromAPerception)
+{
+  Simulator sim(scene(), RobotConfig::reference());
+  RenderParams p;
+  p.sonar_cones = false;
+  p.pir_fov = false;
+  p.text = false;
+  Renderer r(sim.scenario().world_size_m, p);
+  Perception per;
+  ZoneReport z;
+  z.bearing_min_rad = -0.4;
+  z.bearing_max_rad = 0.4;
+  z.range_min_m = 0.2;
+  z.range_max_m = 2.0;
+  z.decision = ZoneClass::HUMAN;
+  z.p_human = 0.9;
+  per.zones.push_back(z);
+  r.render(sim, &per);
+  const Pixel in_zone = r.toPixel(sim.robotPose().toParent(Vec2(1.2, 0.0)));
+  const Rgb c = r.pixel(in_zone.col, in_zone.row);
+  EXPECT_GT(c.r, c.g + 60) << "reddish: " << show(c);
+  r.render(sim);
+  EXPECT_TRUE(near(r.pixel(in_zone.col, in_zone.row), colour::BACKGROUND)) << "no perception, no zones";
+}
+
+TEST(Renderer, WritesPngVideoAndTrajectory)
+{
+  Simulator sim(scene(), RobotConfig::reference());
+  RenderParams p;
+  p.pixels_per_m = 40.0;
+  Renderer r(sim.scenario().world_size_m, p);
+  const std::string dir = testing::TempDir();
+  const std::string png = dir + "hfr_sim_frame.png", avi = dir + "hfr_sim_video.avi", traj = dir + "hfr_sim_traj.png";
+  ASSERT_TRUE(r.openVideo(avi, 10.0));
+  MotorCommand c;
+  c.left_rad_s = 6.0;
+  c.right_rad_s = 7.0;
+  c.enable = true;
+  c.timeout_ms = 200;
+  for (int k = 0; k < 20; ++k)
+  {
+    sim.applyCommand(c);
+    sim.step(0.1);
+    r.render(sim);
+    ASSERT_TRUE(r.writeVideoFrame());
+  }
+  r.closeVideo();
+  EXPECT_FALSE(r.writeVideoFrame()) << "closed";
+  EXPECT_TRUE(r.writePng(png));
+  r.renderTrajectory(sim);
+  EXPECT_TRUE(r.writePng(traj));
+  // The trail passes through the start: drawn in the trajectory picture.
+  const Pixel start = r.toPixel(sim.scenario().robot_start.position() + Vec2(0.3, 0.0));
+  EXPECT_FALSE(near(r.pixel(start.col, start.row), colour::BACKGROUND));
+  EXPECT_GT(fileSize(png), 1000);
+  EXPECT_GT(fileSize(traj), 1000);
+  EXPECT_GT(fileSize(avi), 10000);
+  EXPECT_FALSE(r.writePng("/nonexistent/dir/x.png"));
+  std::remove(png.c_str());
+  std::remove(avi.c_str());
+  std::remove(traj.c_str());
+}
