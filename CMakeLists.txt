@@ -12,7 +12,7 @@ endif()
 set(HFR_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 
 set(HFR_CATKIN_COMPONENTS
-  roscpp nodelet pluginlib tf2 tf2_ros tf2_geometry_msgs
+  roscpp nodelet pluginlib tf2 tf2_ros tf2_geometry_msgs rosgraph_msgs
   std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   diagnostic_msgs diagnostic_updater)
 find_package(catkin REQUIRED COMPONENTS ${HFR_CATKIN_COMPONENTS} message_generation)
@@ -38,7 +38,7 @@ endforeach()
 ################################################################################
 # ROS messages
 add_message_files(FILES
-  SensorFrame.msg PirState.msg ZoneState.msg HumanZones.msg NavigationStatus.msg)
+  SensorFrame.msg PirState.msg ZoneState.msg HumanZones.msg NavigationStatus.msg GroundTruth.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 ################################################################################
@@ -159,6 +159,16 @@ target_link_libraries(hfr_nodelets PUBLIC ${HFR_CORE_TARGETS} ${catkin_LIBRARIES
 target_compile_options(hfr_nodelets PRIVATE ${HFR_WARNINGS})
 add_dependencies(hfr_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
+# ROS nodes: src/nodes/<name>.cpp -> <name> (the simulator)
+file(GLOB HFR_NODE_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/nodes/*.cpp)
+foreach(_node_src ${HFR_NODE_SRC})
+  get_filename_component(_node ${_node_src} NAME_WE)
+  add_executable(${_node} ${_node_src})
+  target_link_libraries(${_node} hfr_nodelets)
+  target_compile_options(${_node} PRIVATE ${HFR_WARNINGS})
+  list(APPEND HFR_NODES ${_node})
+endforeach()
+
 ################################################################################
 # Tools: benchmarks and the scenario runner (src/tools/<name>.cpp -> <name>)
 file(GLOB HFR_TOOL_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
@@ -171,7 +181,7 @@ foreach(_tool_src ${HFR_TOOL_SRC})
 endforeach()
 
 ################################################################################
-install(TARGETS ${HFR_CORE_TARGETS} hfr_nodelets ${HFR_TOOLS}
+install(TARGETS ${HFR_CORE_TARGETS} hfr_nodelets ${HFR_NODES} ${HFR_TOOLS}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -5,6 +5,8 @@
   <arg name="bridge_config" default="$(find human_friendly_robot)/config/bridge.yaml"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"
        doc="udpm on the robot (keep ttl=0), file:///path.log to replay a log"/>
+  <arg name="stamp_from_peer_clock" default="false"
+       doc="stamp with the MCU/driver utime (true for the simulator, whose clock is ROS time)"/>
 
   <!-- no bond: Debian's bondcpp crashes the manager at teardown (boost::lock_error) -->
   <node pkg="nodelet" type="nodelet" name="lcm_bridge" required="true" output="screen"
@@ -12,5 +14,6 @@
     <rosparam command="load" file="$(arg robot_config)"/>
     <rosparam command="load" file="$(arg bridge_config)"/>
     <param name="bridge/lcm_url" value="$(arg lcm_url)"/>
+    <param name="bridge/stamp_from_peer_clock" value="$(arg stamp_from_peer_clock)"/>
   </node>
 </launch>

@@ -8,6 +8,7 @@
   <arg name="fusion_config" default="$(find human_friendly_robot)/config/fusion.yaml"/>
   <arg name="vpf_config" default="$(find human_friendly_robot)/config/vpf.yaml"/>
   <arg name="num_worker_threads" default="4"/>
+  <arg name="stamp_from_peer_clock" default="false" doc="true against the simulator"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" required="true" output="screen">
     <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
@@ -17,6 +18,7 @@
     <arg name="lcm_url" value="$(arg lcm_url)"/>
     <arg name="robot_config" value="$(arg robot_config)"/>
     <arg name="bridge_config" value="$(arg bridge_config)"/>
+    <arg name="stamp_from_peer_clock" value="$(arg stamp_from_peer_clock)"/>
   </include>
   <include file="$(find human_friendly_robot)/launch/fusion.launch">
     <arg name="manager" value="$(arg manager)"/>

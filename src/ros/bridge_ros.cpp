@@ -11,6 +11,7 @@
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Range.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace hfr {
@@ -18,6 +19,13 @@ namespace hfr {
 double BridgeRos::steadyNow()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+ros::Time BridgeRos::peerStamp(int64_t utime)
+{
+  ros::Time t;
+  t.fromNSec(static_cast<uint64_t>(std::max<int64_t>(utime, 0)) * 1000u);
+  return t;
 }
 
 BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater_(nh, pnh)
@@ -79,7 +87,7 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
 {
   McuFrame frame;
   std::string error;
-  const ros::Time stamp = ros::Time::now();
+  ros::Time stamp = ros::Time::now();
   bridge::FrameCheck check;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -92,6 +100,7 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
     }
     check = validator_->check(frame);
     if (check.drop) return;
+    if (params_.stamp_from_peer_clock) stamp = peerStamp(frame.utime);
     if (check.usable) commander_->sensorFrame(frame.seq, steadyNow());
     if (check.problems) last_problem_ = "frame " + std::to_string(frame.seq) + ": " + bridge::describeProblems(check.problems);
     if (!check.usable) ROS_WARN_STREAM_THROTTLE(1.0, "SENSOR_FRAME " << frame.seq << " rejected: " << check.reason);
@@ -146,7 +155,8 @@ void BridgeRos::onMotorState(const uint8_t* data, size_t size)
       ++odom_rejected_;
       last_problem_ = "implausible encoder jump in motor state " + std::to_string(state.seq);
     }
-    toMsg(odometry_->pose(), odometry_->twist(), robot_, ros::Time::now(), *odom, tf);
+    toMsg(odometry_->pose(), odometry_->twist(), robot_,
+          params_.stamp_from_peer_clock ? peerStamp(state.utime) : ros::Time::now(), *odom, tf);
   }
   odom_pub_.publish(boost::shared_ptr<const nav_msgs::Odometry>(odom));
   tf_.sendTransform(tf);

@@ -76,6 +76,7 @@ void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
       goal_odom_ = Vec2(goal.pose.position.x, goal.pose.position.y);
       ROS_INFO_STREAM("vpf: new goal (" << goal.pose.position.x << ", " << goal.pose.position.y << ") in "
                                         << robot_.odom_frame);
+      publishGoalStatus();
       return;
     }
     catch (const tf2::TransformException& e)
@@ -89,6 +90,17 @@ void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
   ++refused_goals_;
   goal_odom_ = Vec2(NaN, NaN);
   ROS_ERROR_STREAM("vpf: " << goal_problem_);
+  publishGoalStatus();
+}
+
+void VpfRos::publishGoalStatus()
+{
+  // Immediate feedback on a goal (RViz users, the simulator's start-up
+  // handshake); the command itself waits for the next human_zones.
+  control::VpfOutput out;
+  out.status = goal_problem_.empty() ? control::NavStatus::MOVING : control::NavStatus::STOPPED;
+  out.reason = goal_problem_.empty() ? control::StopReason::NONE : control::StopReason::INVALID_GOAL;
+  publishStatus(out, goal_problem_.empty() ? "goal accepted" : goal_problem_);
 }
 
 void VpfRos::onOdom(const nav_msgs::OdometryConstPtr& msg)
@@ -109,7 +121,10 @@ void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
   stale_reported_ = false;
   control::RobotState state = state_;
   if (!has_odom_) state.stamp_s = -1e9;  // no odometry yet: the core reports stale input
-  const control::VpfOutput out = controller_->step(state, goal_odom_, fromMsg(*msg), ros::Time::now().toSec());
+  // The controller's clock is the time of the sensor frame these zones come
+  // from: steps are then exactly one frame apart and a lockstep simulation is
+  // deterministic. A stalled pipeline is caught by the steady stale timer.
+  const control::VpfOutput out = controller_->step(state, goal_odom_, fromMsg(*msg), msg->header.stamp.toSec());
   ++steps_;
   publish(out, goal_problem_);
 }
@@ -135,7 +150,21 @@ void VpfRos::publish(const control::VpfOutput& out, const std::string& message)
   cmd->linear.x = out.v_m_s;
   cmd->angular.z = out.omega_rad_s;
   cmd_pub_.publish(boost::shared_ptr<const geometry_msgs::Twist>(cmd));
+  publishStatus(out, message);
+  if (markers_pub_.getNumSubscribers() > 0)
+  {
+    std_msgs::Header header;
+    header.stamp = ros::Time::now();
+    header.frame_id = robot_.base_frame;
+    auto markers = boost::make_shared<visualization_msgs::MarkerArray>();
+    vpfMarkers(out.terms, header, *markers);
+    markers_pub_.publish(boost::shared_ptr<const visualization_msgs::MarkerArray>(markers));
+  }
+  updater_.update();
+}
 
+void VpfRos::publishStatus(const control::VpfOutput& out, const std::string& message)
+{
   auto status = boost::make_shared<human_friendly_robot::NavigationStatus>();
   status->header.stamp = ros::Time::now();
   status->header.frame_id = robot_.base_frame;
@@ -156,17 +185,6 @@ void VpfRos::publish(const control::VpfOutput& out, const std::string& message)
   status->distance_to_goal_m = out.d_goal_m;
   status->speed_cap_m_s = out.speed_cap.max_forward_m_s;
   status_pub_.publish(boost::shared_ptr<const human_friendly_robot::NavigationStatus>(status));
-
-  if (markers_pub_.getNumSubscribers() > 0)
-  {
-    std_msgs::Header header;
-    header.stamp = ros::Time::now();
-    header.frame_id = robot_.base_frame;
-    auto markers = boost::make_shared<visualization_msgs::MarkerArray>();
-    vpfMarkers(out.terms, header, *markers);
-    markers_pub_.publish(boost::shared_ptr<const visualization_msgs::MarkerArray>(markers));
-  }
-  updater_.update();
 }
 
 void VpfRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)

@@ -23,6 +23,11 @@ struct BridgeParams
   double mcu_heartbeat_timeout_s = 3.0;///< MCU heartbeat older than this -> diagnostics WARN [s]
   int32_t driver_timeout_ms = 300;     ///< timeout_ms sent in each motor command [ms]
   double sonar_field_of_view_margin = 1.0; ///< Range.field_of_view = fov_rad * this (REP 117)
+  /// Where message stamps come from: false = the host's receive time (the
+  /// default: the MCU clock has its own epoch); true = the MCU's / driver's
+  /// utime, for peers whose clock is ROS time (the simulator), which makes a
+  /// lockstep run independent of when /clock reaches the bridge.
+  bool stamp_from_peer_clock = false;
   ValidatorParams validator;
 
   /// Sensor watchdog timeout [s].

@@ -49,6 +49,7 @@ private:
   void sendCommand(double now_s);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   static double steadyNow();
+  static ros::Time peerStamp(int64_t utime);
 
   ros::NodeHandle nh_;
   RobotConfig robot_;

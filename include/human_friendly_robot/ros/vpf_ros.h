@@ -7,7 +7,9 @@
 /// (NavigationStatus), `visualization` (MarkerArray of the velocity terms),
 /// `diagnostics`.
 /// Private parameters: `robot` (config/robot.yaml), `vpf` (config/vpf.yaml).
-/// A steady-clock timer publishes a zero command and STOPPED(stale input)
+/// The controller's time is the stamp of the human_zones message (the sensor
+/// frame's time). navigation_status is also published when a goal is
+/// accepted or refused. A steady-clock timer publishes a zero command and STOPPED(stale input)
 /// when human_zones stop arriving for vpf/max_input_age_s.
 #pragma once
 
@@ -40,6 +42,8 @@ private:
   void onZones(const human_friendly_robot::HumanZonesConstPtr& msg);
   void onStaleCheck(const ros::SteadyTimerEvent& event);
   void publish(const control::VpfOutput& out, const std::string& message);
+  void publishStatus(const control::VpfOutput& out, const std::string& message);
+  void publishGoalStatus();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;

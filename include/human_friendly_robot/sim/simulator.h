@@ -60,20 +60,34 @@ public:
   /// Takes a motor command now; it acts from the next tick on.
   void applyCommand(const MotorCommand& command);
 
-  int64_t timeUs() const { return time_us_; }                 ///< sim time [us]
-  double timeS() const { return static_cast<double>(time_us_) * 1e-6; }  ///< sim time [s]
-  int64_t nextSensorFrameUs() const;                           ///< when the next McuFrame is due [us]
+  /// Sim time since the start [us]; 0 before the first step.
+  int64_t timeUs() const { return time_us_; }
+  /// Sim time since the start [s].
+  double timeS() const { return static_cast<double>(time_us_) * 1e-6; }
+  /// When the next McuFrame is due [us] (frames come at k * sensor_period_us, k >= 1).
+  int64_t nextSensorFrameUs() const;
+  /// True once the robot centre has come within goal_tolerance_m of the goal (stays true).
   bool goalReached() const { return metrics_.reached_goal; }
-  bool timeUp() const { return timeS() >= scenario_.duration_s - 1e-9; }  ///< duration_s elapsed
+  /// True once duration_s of sim time has elapsed.
+  bool timeUp() const { return timeS() >= scenario_.duration_s - 1e-9; }
+  /// goalReached() or timeUp(): where a scenario run ends. Stepping on is allowed.
   bool done() const { return goalReached() || timeUp(); }
 
+  /// The scenario being run (a copy).
   const Scenario& scenario() const { return scenario_; }
+  /// The robot description the simulated robot and its sensors use.
   const RobotConfig& robotConfig() const { return robot_config_; }
+  /// Clock and bookkeeping parameters.
   const SimParams& params() const { return params_; }
+  /// Static geometry and humans (ground truth), e.g. for humanInZone().
   const World& world() const { return world_; }
+  /// Driver, wheels and encoders.
   const RobotModel& robot() const { return robot_; }
-  const Pose2& robotPose() const { return robot_.pose(); }     ///< true pose [m, m, rad]
-  RobotMotion robotMotion() const { return motion_; }          ///< true body velocity over the last tick
+  /// True robot pose in the world frame [m, m, rad].
+  const Pose2& robotPose() const { return robot_.pose(); }
+  /// True body velocity over the last tick, after contacts [m/s, rad/s].
+  RobotMotion robotMotion() const { return motion_; }
+  /// Metrics of the run so far (ground truth).
   const RunMetrics& metrics() const { return metrics_; }
   /// Latest sensor frame (empty vectors before the first one).
   const McuFrame& lastSensorFrame() const { return last_frame_; }

@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <dirent.h>
+
 #include <cstdio>
 #include <fstream>
+#include <regex>
 
 using namespace hfr;
 using namespace hfr::sim;
@@ -66,8 +69,8 @@ TEST(Renderer, RobotHumanAndObstacleAreDrawnWhereTheyAre)
   const Pose2 robot = sim.robotPose();
   const Pixel rc = r.toPixel(robot.position());
   EXPECT_TRUE(near(r.pixel(rc.col, rc.row), colour::ROBOT_POLYGON)) << show(r.pixel(rc.col, rc.row));
-  // The body disc shows beside the polygon, at 0.85 of the radius to the side.
-  const Pixel side = r.toPixel(robot.toParent(Vec2(-0.1, 0.17)));
+  // The body disc shows beside the polygon, 0.15 m to the side.
+  const Pixel side = r.toPixel(robot.toParent(Vec2(-0.05, 0.15)));
   EXPECT_TRUE(near(r.pixel(side.col, side.row), colour::ROBOT_BODY)) << show(r.pixel(side.col, side.row));
 
   const HumanState& h = sim.world().humans()[0];
@@ -138,7 +141,7 @@ TEST(Renderer, WritesPngVideoAndTrajectory)
   r.renderTrajectory(sim);
   EXPECT_TRUE(r.writePng(traj));
   // The trail passes through the start: drawn in the trajectory picture.
-  const Pixel start = r.toPixel(sim.scenario().robot_start.position() + Vec2(0.3, 0.0));
+  const Pixel start = r.toPixel(sim.scenario().robot_start.position() + Vec2(0.15, 0.0));
   EXPECT_FALSE(near(r.pixel(start.col, start.row), colour::BACKGROUND));
   EXPECT_GT(fileSize(png), 1000);
   EXPECT_GT(fileSize(traj), 1000);
@@ -147,4 +150,38 @@ TEST(Renderer, WritesPngVideoAndTrajectory)
   std::remove(png.c_str());
   std::remove(avi.c_str());
   std::remove(traj.c_str());
+}
+
+TEST(SimLayering, OpenCvOnlyInTheRendererNoLcmNoWallClock)
+{
+  // The house rule for the sim core: STL + Eigen; OpenCV only in renderer.cpp;
+  // no LCM, no ROS, no wall clock, no logging anywhere in it.
+  const std::string root = HFR_SOURCE_DIR;
+  const std::regex any_file(R"(\.(h|cpp)$)");
+  const std::regex opencv(R"(^\s*#\s*include\s*[<"]opencv)");
+  const std::regex banned(R"(^\s*#\s*include\s*[<"](lcm/|ros/|chrono|iostream|ctime|sys/time\.h|hfr_lcm/))");
+  int files = 0;
+  for (const std::string& dir : {root + "/include/human_friendly_robot/sim", root + "/src/sim"})
+  {
+    DIR* d = opendir(dir.c_str());
+    ASSERT_NE(d, nullptr) << dir;
+    while (dirent* e = readdir(d))
+    {
+      const std::string name = e->d_name;
+      if (!std::regex_search(name, any_file)) continue;
+      ++files;
+      std::ifstream in(dir + "/" + name);
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n)
+      {
+        EXPECT_FALSE(std::regex_search(line, banned)) << dir << "/" << name << ":" << n << ": " << line;
+        if (name != "renderer.cpp")
+        {
+          EXPECT_FALSE(std::regex_search(line, opencv)) << dir << "/" << name << ":" << n << ": " << line;
+        }
+      }
+    }
+    closedir(d);
+  }
+  EXPECT_GE(files, 20);
 }

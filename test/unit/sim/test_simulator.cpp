@@ -115,6 +115,7 @@ TEST(Simulator, SameSeedGivesAnIdenticalRunAndResultsJson)
 {
   Scenario s = loadScenario(std::string(HFR_SOURCE_DIR) + "/scenarios/two_humans_one_wall.yaml");
   s.duration_s = 15.0;
+  s.expect.max_time_s.reset();
   const auto a = reflexRun(s);
   const auto b = reflexRun(s);
   EXPECT_EQ(a.first, b.first);

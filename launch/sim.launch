@@ -1,0 +1,42 @@
+<!-- The unchanged stack (robot.launch) against the simulator, which speaks the
+     MCU's and the motor driver's LCM channels. Run LCM inside scripts/netns. -->
+<launch>
+  <arg name="scenario" default="$(find human_friendly_robot)/scenarios/two_humans_one_wall.yaml"/>
+  <arg name="time_mode" default="lockstep" doc="lockstep | realtime"/>
+  <arg name="rate" default="1.0" doc="sim time per wall time in realtime mode"/>
+  <arg name="lockstep_timeout_s" default="1.0" doc="wall time to wait for a motor command per frame"/>
+  <arg name="results" default="" doc="results JSON file (DESIGN section 6); empty = none"/>
+  <arg name="video" default="" doc="MJPG .avi file; empty = none"/>
+  <arg name="snapshot_dir" default="" doc="folder for PNG snapshots"/>
+  <arg name="snapshot_times" default="[]" doc="sim times of the snapshots [s], e.g. [2, 4, 6]"/>
+  <arg name="trajectory_png" default="" doc="picture of the whole path at the end"/>
+  <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
+  <arg name="robot_config" default="$(find human_friendly_robot)/config/robot.yaml"/>
+  <arg name="fusion_config" default="$(find human_friendly_robot)/config/fusion.yaml"/>
+  <arg name="vpf_config" default="$(find human_friendly_robot)/config/vpf.yaml"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <include file="$(find human_friendly_robot)/launch/robot.launch">
+    <arg name="lcm_url" value="$(arg lcm_url)"/>
+    <arg name="robot_config" value="$(arg robot_config)"/>
+    <arg name="fusion_config" value="$(arg fusion_config)"/>
+    <arg name="vpf_config" value="$(arg vpf_config)"/>
+    <arg name="stamp_from_peer_clock" value="true"/>
+  </include>
+
+  <!-- required: when the scenario ends, the whole launch ends -->
+  <node pkg="human_friendly_robot" type="simulator" name="simulator" required="true" output="screen">
+    <rosparam command="load" file="$(arg robot_config)"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="time_mode" value="$(arg time_mode)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="lockstep_timeout_s" value="$(arg lockstep_timeout_s)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/>
+    <param name="results" value="$(arg results)"/>
+    <param name="video" value="$(arg video)"/>
+    <param name="snapshot_dir" value="$(arg snapshot_dir)"/>
+    <rosparam param="snapshot_times_s" subst_value="true">$(arg snapshot_times)</rosparam>
+    <param name="trajectory_png" value="$(arg trajectory_png)"/>
+  </node>
+</launch>
