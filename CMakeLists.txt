@@ -261,4 +261,17 @@ if(CATKIN_ENABLE_TESTING)
   foreach(_t ${HFR_ROSTESTS})
     add_rostest(${_t} DEPENDENCIES ${HFR_ROSTEST_TARGETS} hfr_nodelets lcm_test_peer)
   endforeach()
+
+  # Scenario checks: one template, registered once per scenario file.
+  add_executable(scenario_check test/scenario/scenario_check.cpp)
+  target_link_libraries(scenario_check hfr_nodelets ${GTEST_LIBRARIES})
+  target_compile_options(scenario_check PRIVATE ${HFR_WARNINGS})
+  add_dependencies(scenario_check ${PROJECT_NAME}_generate_messages_cpp)
+  # The scenarios the full stack is known to pass; the others are open work
+  # (issue notes), runnable by hand: rostest human_friendly_robot scenario.test scenario:=NAME
+  set(HFR_CHECKED_SCENARIOS crossing heat_decoy goal_near_wall)
+  foreach(_scenario ${HFR_CHECKED_SCENARIOS})
+    add_rostest(test/scenario/scenario.test ARGS scenario:=${_scenario}
+      DEPENDENCIES scenario_check simulator hfr_nodelets)
+  endforeach()
 endif()

@@ -14,6 +14,7 @@
   <arg name="robot_config" default="$(find human_friendly_robot)/config/robot.yaml"/>
   <arg name="fusion_config" default="$(find human_friendly_robot)/config/fusion.yaml"/>
   <arg name="vpf_config" default="$(find human_friendly_robot)/config/vpf.yaml"/>
+  <arg name="sim_required" default="true" doc="end the whole launch when the scenario ends"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -25,8 +26,8 @@
     <arg name="stamp_from_peer_clock" value="true"/>
   </include>
 
-  <!-- required: when the scenario ends, the whole launch ends -->
-  <node pkg="human_friendly_robot" type="simulator" name="simulator" required="true" output="screen">
+  <!-- required by default: when the scenario ends, the whole launch ends -->
+  <node pkg="human_friendly_robot" type="simulator" name="simulator" required="$(arg sim_required)" output="screen">
     <rosparam command="load" file="$(arg robot_config)"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="time_mode" value="$(arg time_mode)"/>

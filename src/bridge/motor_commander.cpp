@@ -62,9 +62,10 @@ bool MotorCommander::setTwist(const BodyTwist& twist, double now_s)
   return true;
 }
 
-void MotorCommander::sensorFrame(int32_t seq, double now_s)
+void MotorCommander::sensorFrame(int32_t seq, double now_s, std::optional<double> frame_time_s)
 {
   last_sensor_seq_ = seq;
+  frame_time_s_ = frame_time_s.value_or(now_s);
   sensor_watchdog_.kick(now_s);
 }
 
@@ -98,13 +99,17 @@ MotorCommand MotorCommander::next(double now_s, int64_t utime)
   if (!stop) target = drive_.toWheels(twist_);
   // Stopping is not rate limited: a watchdog stop must be immediate, and
   // the driver's own deceleration handles the wheels.
-  // The acceleration reference is the last command; after a long silence the
-  // wheels are assumed to have followed it for at most two frame periods.
-  const double dt_s = has_last_command_ ? std::min(now_s - last_command_s_, 2.0 * params_.frame_period_s)
-                                        : params_.frame_period_s;
-  const WheelSpeeds w = stop ? WheelSpeeds{} : drive_.limit(target, last_wheels_, dt_s);
+  // The acceleration reference is the last command, on the MCU's frame clock;
+  // after a long gap the wheels are assumed to have followed it for at most
+  // two frame periods. An MCU clock that went backwards (reboot) counts as
+  // one period.
+  const double raw_dt_s = frame_time_s_ - last_command_frame_s_;
+  const double dt_s = !has_last_command_ || raw_dt_s < 0.0 ? params_.frame_period_s
+                                                           : std::min(raw_dt_s, 2.0 * params_.frame_period_s);
+  // dt = 0 (a second command for the same frame) must not bypass the limit.
+  const WheelSpeeds w = stop ? WheelSpeeds{} : (dt_s > 0.0 ? drive_.limit(target, last_wheels_, dt_s) : last_wheels_);
   last_wheels_ = w;
-  last_command_s_ = now_s;
+  last_command_frame_s_ = frame_time_s_;
   has_last_command_ = true;
   c.left_rad_s = w.left_rad_s;
   c.right_rad_s = w.right_rad_s;

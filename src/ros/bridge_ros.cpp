@@ -101,7 +101,7 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
     check = validator_->check(frame);
     if (check.drop) return;
     if (params_.stamp_from_peer_clock) stamp = peerStamp(frame.utime);
-    if (check.usable) commander_->sensorFrame(frame.seq, steadyNow());
+    if (check.usable) commander_->sensorFrame(frame.seq, steadyNow(), 1e-6 * static_cast<double>(frame.utime));
     if (check.problems) last_problem_ = "frame " + std::to_string(frame.seq) + ": " + bridge::describeProblems(check.problems);
     if (!check.usable) ROS_WARN_STREAM_THROTTLE(1.0, "SENSOR_FRAME " << frame.seq << " rejected: " << check.reason);
     ++frames_published_;

@@ -2,6 +2,7 @@
 
 #include "human_friendly_robot/config/yaml_reader.h"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 

@@ -11,6 +11,7 @@
 #include "human_friendly_robot/common/wire.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace hfr::bridge {
@@ -36,15 +37,21 @@ public:
   /// A cmd_vel arrived at @p now_s. Non-finite values are refused (false):
   /// the motors stop until a valid one arrives.
   bool setTwist(const BodyTwist& twist, double now_s);
-  /// A usable sensor frame @p seq arrived at @p now_s.
-  void sensorFrame(int32_t seq, double now_s);
+  /// A usable sensor frame @p seq arrived at @p now_s. @p frame_time_s is
+  /// the MCU's time of the frame [s] (utime); it is the time axis of the
+  /// acceleration limit, so that the limit means the same whether the host
+  /// is fast, slow, or a lockstep simulation. Defaults to @p now_s.
+  void sensorFrame(int32_t seq, double now_s, std::optional<double> frame_time_s = std::nullopt);
   /// A motor state arrived at @p now_s (fault flags are latched until a
   /// state without faults arrives).
   void motorState(const MotorState& state, double now_s);
 
   /// The command to send at @p now_s: wheel speeds for the last cmd_vel with
   /// speed and acceleration limits, or enable=false and zero speeds when any
-  /// StopReason holds. Advances seq and the acceleration reference.
+  /// StopReason holds. The acceleration allowed is max_wheel_accel times the
+  /// MCU time between the frame this command answers and the frame the
+  /// previous command answered (at most two frame periods): a second command
+  /// for the same frame repeats the previous wheel speeds. Advances seq.
   MotorCommand next(double now_s, int64_t utime);
 
   /// StopReason bits at @p now_s (also counts watchdog trips).
@@ -70,7 +77,8 @@ private:
   int32_t last_sensor_seq_ = -1;
   int32_t seq_ = 0;
   WheelSpeeds last_wheels_;
-  double last_command_s_ = 0.0;
+  double frame_time_s_ = 0.0;          // MCU time of the last usable frame
+  double last_command_frame_s_ = 0.0;  // ... when the previous command was made
   bool has_last_command_ = false;
   uint64_t fault_stops_ = 0;
   uint64_t invalid_cmd_vels_ = 0;
