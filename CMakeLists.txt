@@ -104,48 +104,34 @@ function(hfr_core_library name folder)
   set(HFR_CORE_TARGETS ${HFR_CORE_TARGETS} ${name} PARENT_SCOPE)
 endfunction()
 
-function(hfr_has_sources out folder)
-  file(GLOB _src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${folder}/*.cpp)
-  if(_src)
-    set(${out} TRUE PARENT_SCOPE)
-  else()
-    set(${out} FALSE PARENT_SCOPE)
-  endif()
-endfunction()
-
 set(HFR_CORE_TARGETS)
-# common: planar vocabulary, robot description, perception contract
+# common: planar vocabulary, robot description, perception contract, wire structs
 hfr_core_library(hfr_common common)
 target_link_libraries(hfr_common PUBLIC Eigen3::Eigen)
 
-foreach(_mod evidence control)
-  hfr_has_sources(HFR_HAVE_${_mod} ${_mod})
-  if(HFR_HAVE_${_mod})
-    hfr_core_library(hfr_${_mod} ${_mod})
-    target_link_libraries(hfr_${_mod} PUBLIC hfr_common)
-  endif()
-endforeach()
+# evidence (fusion) and control (VPF): STL + Eigen only
+hfr_core_library(hfr_evidence evidence)
+target_link_libraries(hfr_evidence PUBLIC hfr_common)
+hfr_core_library(hfr_control control)
+target_link_libraries(hfr_control PUBLIC hfr_common)
 
 # bridge: LCM codec, link, validation, watchdogs, kinematics (LCM allowed, ROS not)
 hfr_core_library(hfr_bridge bridge)
-target_link_libraries(hfr_bridge PUBLIC hfr_common hfr_lcm_types)
+target_link_libraries(hfr_bridge PUBLIC hfr_common hfr_evidence hfr_lcm_types)
 
 # config: strict YAML reading and one loader per params struct (yaml-cpp here only)
 hfr_core_library(hfr_config config)
-target_link_libraries(hfr_config PUBLIC hfr_common hfr_bridge yaml-cpp)
-foreach(_mod evidence control)
-  if(HFR_HAVE_${_mod})
-    target_link_libraries(hfr_config PUBLIC hfr_${_mod})
-  endif()
-endforeach()
+target_link_libraries(hfr_config PUBLIC hfr_common hfr_evidence hfr_control hfr_bridge yaml-cpp)
 
-# sim: world, robot, sensors (ROS-free); OpenCV only for rendering
-hfr_has_sources(HFR_HAVE_sim sim)
-if(HFR_HAVE_sim)
-  hfr_core_library(hfr_sim sim)
-  target_include_directories(hfr_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIR})
-  target_link_libraries(hfr_sim PUBLIC hfr_config ${OpenCV_LIBS})
-endif()
+# sim: world, robot, sensors, scenario loader; OpenCV only in the renderer
+hfr_core_library(hfr_sim sim)
+target_include_directories(hfr_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIR})
+target_link_libraries(hfr_sim PUBLIC hfr_config PRIVATE ${OpenCV_LIBS})
+
+# pipeline: the host stack as one object (validator -> fusion -> vpf ->
+# commander) and the in-process scenario run against the simulator
+hfr_core_library(hfr_pipeline pipeline)
+target_link_libraries(hfr_pipeline PUBLIC hfr_bridge hfr_evidence hfr_control hfr_sim)
 
 ################################################################################
 # ROS side: conversions, parameter loading, wrappers, and all nodelet shims in
@@ -210,7 +196,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_common hfr_config gtest_main)
   target_compile_definitions(test_common PRIVATE ${HFR_TEST_DEFS})
   target_compile_options(test_common PRIVATE ${HFR_WARNINGS})
-  foreach(_mod evidence control bridge sim ros)
+  foreach(_mod evidence control bridge sim pipeline ros)
     file(GLOB _unit_src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/${_mod}/*.cpp)
     if(_unit_src)
       catkin_add_gtest(test_${_mod} ${_unit_src})

@@ -10,6 +10,7 @@
   <arg name="snapshot_dir" default="" doc="folder for PNG snapshots"/>
   <arg name="snapshot_times" default="[]" doc="sim times of the snapshots [s], e.g. [2, 4, 6]"/>
   <arg name="trajectory_png" default="" doc="picture of the whole path at the end"/>
+  <arg name="seed" default="-1" doc=">= 0 replaces the scenario's seed"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="robot_config" default="$(find human_friendly_robot)/config/robot.yaml"/>
   <arg name="fusion_config" default="$(find human_friendly_robot)/config/fusion.yaml"/>
@@ -39,5 +40,6 @@
     <param name="snapshot_dir" value="$(arg snapshot_dir)"/>
     <rosparam param="snapshot_times_s" subst_value="true">$(arg snapshot_times)</rosparam>
     <param name="trajectory_png" value="$(arg trajectory_png)"/>
+    <param name="seed" value="$(arg seed)"/>
   </node>
 </launch>

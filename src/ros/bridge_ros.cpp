@@ -1,6 +1,7 @@
 #include "human_friendly_robot/ros/bridge_ros.h"
 
 #include "human_friendly_robot/bridge/codec.h"
+#include "human_friendly_robot/bridge/fusion_input.h"
 #include "human_friendly_robot/config/bridge_params_yaml.h"
 #include "human_friendly_robot/config/robot_config_yaml.h"
 #include "human_friendly_robot/ros/conversions.h"
@@ -111,8 +112,10 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
   std_msgs::Header header;
   header.stamp = stamp;
   header.frame_id = robot_.base_frame;
+  evidence::SensorFrame fusion_input;
+  bridge::toFusionInput(frame, check, stamp.toSec(), fusion_input);
   auto frame_msg = boost::make_shared<human_friendly_robot::SensorFrame>();
-  toMsg(frame, check, header, *frame_msg);
+  toMsg(fusion_input, check, frame.mcu_status, header, *frame_msg);
   frame_pub_.publish(boost::shared_ptr<const human_friendly_robot::SensorFrame>(frame_msg));
   if (!check.usable) return;  // Range and PIR topics carry data only
 

@@ -143,41 +143,28 @@ geometry_msgs::Quaternion yawQuaternion(double yaw_rad)
 
 }  // namespace
 
-void toMsg(const McuFrame& frame, const bridge::FrameCheck& check, const std_msgs::Header& header,
-           human_friendly_robot::SensorFrame& msg)
+void toMsg(const evidence::SensorFrame& in, const bridge::FrameCheck& check, int32_t mcu_status,
+           const std_msgs::Header& header, human_friendly_robot::SensorFrame& msg)
 {
   msg.header = header;
-  msg.seq = static_cast<uint32_t>(frame.seq);
-  msg.mcu_status = static_cast<uint32_t>(frame.mcu_status);
+  msg.seq = in.seq;
+  msg.mcu_status = static_cast<uint32_t>(mcu_status);
   msg.valid = check.usable;
   msg.invalid_reason = check.reason;
-  const size_t n = frame.sonar_range_m.size();
+  const size_t n = in.sonar_range_m.size();
   msg.range_m.resize(n);
   msg.sonar_status.resize(n);
   for (size_t i = 0; i < n; ++i)
   {
-    const bool ok = check.usable && i < check.sonar_ok.size() && check.sonar_ok[i];
-    const SonarStatus s = i < frame.sonar_status.size() ? frame.sonar_status[i] : SonarStatus::FAULT;
-    if (ok && s == SonarStatus::OK)
-    {
-      msg.range_m[i] = frame.sonar_range_m[i];
-      msg.sonar_status[i] = FrameMsg::STATUS_OK;
-    }
-    else if (ok && s == SonarStatus::NO_ECHO)
-    {
-      msg.range_m[i] = std::numeric_limits<float>::infinity();
-      msg.sonar_status[i] = FrameMsg::STATUS_NO_ECHO;
-    }
-    else
-    {
-      msg.range_m[i] = std::numeric_limits<float>::quiet_NaN();
-      msg.sonar_status[i] = FrameMsg::STATUS_FAULT;
-    }
+    const bool valid = i < in.sonar_valid.size() && in.sonar_valid[i];
+    const double r = in.sonar_range_m[i];
+    msg.range_m[i] = valid ? static_cast<float>(r) : std::numeric_limits<float>::quiet_NaN();
+    msg.sonar_status[i] = !valid             ? FrameMsg::STATUS_FAULT
+                          : std::isfinite(r) ? FrameMsg::STATUS_OK
+                                             : FrameMsg::STATUS_NO_ECHO;
   }
-  msg.pir_triggered.assign(frame.pir_triggered.begin(), frame.pir_triggered.end());
-  msg.pir_valid.resize(frame.pir_triggered.size());
-  for (size_t j = 0; j < msg.pir_valid.size(); ++j)
-    msg.pir_valid[j] = check.usable && j < check.pir_ok.size() && check.pir_ok[j];
+  msg.pir_triggered.assign(in.pir_triggered.begin(), in.pir_triggered.end());
+  msg.pir_valid.assign(in.pir_valid.begin(), in.pir_valid.end());
 }
 
 void toMsg(const SonarConfig& sonar, SonarStatus status, float range_m, bool usable, const ros::Time& stamp,

@@ -51,6 +51,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
     r.get("trajectory_png", o.trajectory_png);
     r.get("pixels_per_m", o.pixels_per_m);
     r.get("world_frame", o.world_frame);
+    r.get("seed", o.seed);
     config::YamlReader robot = r.child("robot");
     config::read(robot, robot_);
     if (o.time_mode != "lockstep" && o.time_mode != "realtime")
@@ -75,6 +76,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
     for (const std::string& line : e.errors()) ROS_ERROR_STREAM(line);
     throw;
   }
+  if (options_.seed >= 0) scenario_.seed = options_.seed;
   sim_ = std::make_unique<sim::Simulator>(scenario_, robot_);
 
   if (!options_.video_file.empty() || !options_.snapshot_dir.empty() || !options_.trajectory_png.empty())

@@ -12,7 +12,7 @@
 
 namespace {
 
-const std::vector<std::string> CORE_MODULES = {"common", "config", "evidence", "control", "sim", "bridge"};
+const std::vector<std::string> CORE_MODULES = {"common", "config", "evidence", "control", "sim", "bridge", "pipeline"};
 
 // #include <ros/...>, <tf2_ros/...>, <nodelet/...>, <pluginlib/...>, <*_msgs/...>,
 // our own ros/ wrappers, and the generated ROS messages of this package.

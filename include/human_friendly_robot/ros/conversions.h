@@ -38,11 +38,12 @@ void toMsg(const evidence::FusionOutput& fusion, const std_msgs::Header& header,
 /// Stamp from the header [s].
 Perception fromMsg(const human_friendly_robot::HumanZones& msg);
 
-/// MCU frame as validated -> sensor_frame. Sonars the validator refused are
-/// STATUS_FAULT with range NaN; an unusable frame has valid=false and the
-/// validator's reason. @p header: receive stamp, frame_id base_link.
-void toMsg(const McuFrame& frame, const bridge::FrameCheck& check, const std_msgs::Header& header,
-           human_friendly_robot::SensorFrame& msg);
+/// Fusion input (bridge::toFusionInput) -> sensor_frame, losslessly: a valid
+/// finite range is STATUS_OK, valid +inf is STATUS_NO_ECHO, invalid is
+/// STATUS_FAULT with NaN; fromMsg() gives @p in back. @p check supplies
+/// valid / invalid_reason, @p mcu_status the MCU flags.
+void toMsg(const evidence::SensorFrame& in, const bridge::FrameCheck& check, int32_t mcu_status,
+           const std_msgs::Header& header, human_friendly_robot::SensorFrame& msg);
 
 /// One sonar reading as REP 117 Range: +inf for no echo, NaN for a fault or a
 /// refused reading; frame_id, field of view and limits from @p sonar.

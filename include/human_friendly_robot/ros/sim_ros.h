@@ -21,7 +21,8 @@
 /// Private parameters: `scenario` (file, required), `time_mode`, `rate`,
 /// `lockstep_timeout_s`, `startup_timeout_s`, `lcm_url`, `results` (JSON
 /// file), `video` (.avi), `snapshot_dir` + `snapshot_times_s` (PNG files),
-/// `trajectory_png`, `pixels_per_m`, `robot/*` (config/robot.yaml).
+/// `trajectory_png`, `pixels_per_m`, `seed` (>= 0 overrides the scenario's),
+/// `robot/*` (config/robot.yaml).
 #pragma once
 
 #include "human_friendly_robot/bridge/lcm_link.h"
@@ -75,6 +76,7 @@ private:
     std::string trajectory_png;
     double pixels_per_m = 80.0;
     std::string world_frame = "map";
+    int seed = -1;  ///< >= 0 replaces the scenario's seed (repeated runs)
   };
 
   bool waitForStack();

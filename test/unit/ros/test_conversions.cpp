@@ -1,5 +1,6 @@
 // ROS <-> core conversions (ros/conversions.h): round trips and REP 117
 // semantics, without a roscore.
+#include "human_friendly_robot/bridge/fusion_input.h"
 #include "human_friendly_robot/ros/conversions.h"
 
 #include <gtest/gtest.h>
@@ -32,8 +33,10 @@ TEST(Conversions, ValidatedFrameToMsgToFusionInput)
   check.pir_ok = {1, 0};
   std_msgs::Header h;
   h.stamp.fromSec(12.5);
+  hfr::evidence::SensorFrame fused_in;
+  hfr::bridge::toFusionInput(frame(), check, 12.5, fused_in);
   FrameMsg msg;
-  hfr::toMsg(frame(), check, h, msg);
+  hfr::toMsg(fused_in, check, 0, h, msg);
   EXPECT_TRUE(msg.valid);
   EXPECT_EQ(msg.seq, 42u);
   EXPECT_FLOAT_EQ(msg.range_m[0], 1.5f);
@@ -59,8 +62,10 @@ TEST(Conversions, RejectedFrameInvalidatesEverySensor)
   hfr::bridge::FrameCheck check;
   check.usable = false;
   check.reason = "frame has 3 sonar readings, the robot has 8";
+  hfr::evidence::SensorFrame fused_in;
+  hfr::bridge::toFusionInput(frame(), check, 0.0, fused_in);
   FrameMsg msg;
-  hfr::toMsg(frame(), check, std_msgs::Header(), msg);
+  hfr::toMsg(fused_in, check, 0, std_msgs::Header(), msg);
   EXPECT_FALSE(msg.valid);
   EXPECT_EQ(msg.invalid_reason, check.reason);
   hfr::evidence::SensorFrame in;

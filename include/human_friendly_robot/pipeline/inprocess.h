@@ -1,0 +1,29 @@
+/// @file inprocess.h
+/// A scenario run without ROS or LCM: the simulator and the Pipeline (the
+/// same core objects the nodelets run) exchange frames, states and commands
+/// directly, frame by frame, as the lockstep simulation does over LCM.
+#pragma once
+
+#include "human_friendly_robot/pipeline/pipeline.h"
+#include "human_friendly_robot/sim/results.h"
+#include "human_friendly_robot/sim/scenario.h"
+
+#include <functional>
+
+namespace hfr::sim {
+class Simulator;
+}
+
+namespace hfr::pipeline {
+
+/// Called after each frame's command was applied (rendering, tracing).
+using FrameObserver = std::function<void(const sim::Simulator& sim, const Pipeline& pipeline)>;
+
+/// Runs @p scenario to its end (goal or duration) with @p params. The goal is
+/// given in odom (the start pose). Detection counts compare every zone's
+/// decision with the ground truth; latency is absent (no transport).
+/// @throws std::invalid_argument on invalid params or scenario.
+sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams& params,
+                            const FrameObserver& observer = {});
+
+}  // namespace hfr::pipeline

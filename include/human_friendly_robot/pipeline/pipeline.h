@@ -1,0 +1,71 @@
+/// @file pipeline.h
+/// The whole host stack as one ROS-free object: sensor frame + motor state +
+/// goal -> motor command, through the very same core objects the nodelets
+/// run (FrameValidator, toFusionInput, FusionCycle, VpfController, Odometry,
+/// MotorCommander). The in-process scenario runner uses it, so an in-process
+/// run and a full ROS + LCM run differ only in transport.
+///
+/// Time is the peer's clock (utime of frames and states, as the bridge does
+/// with stamp_from_peer_clock): deterministic and independent of the host.
+#pragma once
+
+#include "human_friendly_robot/bridge/bridge_params.h"
+#include "human_friendly_robot/bridge/frame_validator.h"
+#include "human_friendly_robot/bridge/motor_commander.h"
+#include "human_friendly_robot/bridge/odometry.h"
+#include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/common/wire.h"
+#include "human_friendly_robot/control/vpf_controller.h"
+#include "human_friendly_robot/evidence/fusion_cycle.h"
+
+#include <optional>
+
+namespace hfr::pipeline {
+
+struct PipelineParams
+{
+  RobotConfig robot = RobotConfig::reference();
+  evidence::FusionParams fusion;
+  control::VpfParams vpf;
+  bridge::BridgeParams bridge;
+};
+
+class Pipeline
+{
+public:
+  /// @throws std::invalid_argument when any of the params is invalid.
+  explicit Pipeline(const PipelineParams& params);
+
+  /// Goal in the odom frame [m] (odom starts at the robot's first pose).
+  void setGoal(const Vec2& goal_odom_m) { goal_ = goal_odom_m; }
+
+  /// Encoder feedback from the driver (odometry, fault flags).
+  void onMotorState(const MotorState& state);
+
+  /// One MCU frame in, the motor command answering it out (what the bridge
+  /// would send after fusion and the controller ran on this frame). A frame
+  /// the validator drops as a duplicate returns std::nullopt.
+  std::optional<MotorCommand> onSensorFrame(const McuFrame& frame);
+
+  const evidence::FusionOutput& fusion() const { return fusion_out_; }
+  const control::VpfOutput& control() const { return control_out_; }
+  const bridge::FrameCheck& lastCheck() const { return check_; }
+  const bridge::Odometry& odometry() const { return odometry_; }
+
+private:
+  PipelineParams params_;
+  bridge::FrameValidator validator_;
+  evidence::FusionCycle fusion_;
+  control::VpfController controller_;
+  bridge::Odometry odometry_;
+  bridge::MotorCommander commander_;
+  std::optional<Vec2> goal_;
+  control::RobotState state_;
+  bool has_state_ = false;
+  bridge::FrameCheck check_;
+  evidence::SensorFrame fusion_in_;
+  evidence::FusionOutput fusion_out_;
+  control::VpfOutput control_out_;
+};
+
+}  // namespace hfr::pipeline

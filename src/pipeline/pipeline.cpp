@@ -1,0 +1,50 @@
+#include "human_friendly_robot/pipeline/pipeline.h"
+
+#include "human_friendly_robot/bridge/fusion_input.h"
+
+namespace hfr::pipeline {
+
+namespace {
+
+double seconds(int64_t utime) { return 1e-6 * static_cast<double>(utime); }
+
+}  // namespace
+
+Pipeline::Pipeline(const PipelineParams& params)
+  : params_(params),
+    validator_(params.robot, params.bridge.validator),
+    fusion_(params.fusion, params.robot),
+    controller_(params.vpf, params.robot),
+    odometry_(params.robot.drive),
+    commander_(params.robot, params.bridge)
+{
+  state_.stamp_s = -1e9;  // no odometry yet: the controller reports stale input
+}
+
+void Pipeline::onMotorState(const MotorState& state)
+{
+  const double t = seconds(state.utime);
+  commander_.motorState(state, t);
+  odometry_.update(state.left_ticks, state.right_ticks, state.utime);
+  state_.stamp_s = t;
+  state_.pose = odometry_.pose();
+  state_.v_m_s = odometry_.twist().v_m_s;
+  state_.omega_rad_s = odometry_.twist().omega_rad_s;
+  has_state_ = true;
+}
+
+std::optional<MotorCommand> Pipeline::onSensorFrame(const McuFrame& frame)
+{
+  const double t = seconds(frame.utime);
+  check_ = validator_.check(frame);
+  if (check_.drop) return std::nullopt;
+  if (check_.usable) commander_.sensorFrame(frame.seq, t, t);
+  // Same order as the ROS path: bridge -> fusion -> controller -> bridge.
+  bridge::toFusionInput(frame, check_, t, fusion_in_);
+  fusion_.fuse(fusion_in_, fusion_out_);
+  control_out_ = controller_.step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s);
+  commander_.setTwist({control_out_.v_m_s, control_out_.omega_rad_s}, t);
+  return commander_.next(t, frame.utime);
+}
+
+}  // namespace hfr::pipeline
