@@ -18,4 +18,10 @@
       human_zones, navigation_status, velocity-term markers.
     </description>
   </class>
+  <class name="human_friendly_robot/BenchLatencyNodelet" type="hfr::BenchLatencyNodelet" base_class_type="nodelet::Nodelet">
+    <description>
+      Benchmark only (launch/bench_latency.launch): LCM frame -> ROS and
+      cmd_vel -> LCM latency through the bridge in the same manager.
+    </description>
+  </class>
 </library>

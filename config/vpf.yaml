@@ -1,11 +1,47 @@
 # Controller parameters (control::VpfParams; in-class defaults apply to every
 # key left out). Loaded into the vpf nodelet's private namespace; the
-# in-process runner reads the same file. The paper's constants are the defaults.
+# in-process runner reads the same file. The paper's constants are the
+# defaults in code; the overrides below say why they differ.
 vpf:
+  human_priority: true            # false = the "VPF without human priority" baseline
   field:
     goal_radius_m: 0.4            # g_rad, eq. 7
     obstacle_gain: 0.5            # eq. 8
     human_gain: 0.7               # eq. 9: humans repel harder than objects
     rotation_gain: 0.5            # eq. 10
+    # obs_rad of eq. 8/10 (the paper gives no value; default 0.4 m): 0.6 m
+    # deflects earlier from things standing in the path.
+    obstacle_decay_m: 0.6
+    # obs_rad of eq. 9 and V_roth (default r_h = 0.4 m). People walk at up to
+    # 0.8 m/s: with 0.4 m the human terms only act within ~0.3 m, after the
+    # closing gap is gone. 2.0 m lets the field act across the whole A0 below.
+    human_decay_m: 2.0
+    # Gain of V_roth (eq. 10 form; default 0.5 like V_rot). A differential
+    # drive cannot sidestep, it must turn and drive aside: the tangential term
+    # has to outweigh the (governor-shaped) attraction while the person is
+    # still ~1.5 m away.
+    human_rotation_gain: 3.0
+    # Commit to the side chosen when a person enters A0 (1 = never flip while
+    # the human case lasts): the nearest HUMAN echo jumps between zones (PIR
+    # evidence also lands on walls next to a person) and re-deciding the side
+    # made the robot hesitate in front of the person.
+    human_rotation_hysteresis: 1.0
   human_zone:
     human_active_radius_m: 0.4    # r_h, eq. 2
+    # Eq. 3-5 with a walking person (0.8 m/s, the fastest in our scenarios)
+    # and 0.1 s reaction gives r_0 = 1.45 m (the paper's 0.30 m assumes a
+    # person creeping at 0.12 m/s: see human_zone.h); A0 is set just above it.
+    human_speed_m_s: 0.8
+    reaction_time_s: 0.1
+    zone: {radius_m: 1.6}
+  governor:
+    # The attraction may not pull toward a detected person faster than the
+    # stopping model allows, so near people the human terms set the direction.
+    shape_attraction: true
+  stuck:
+    # Boundary-following escape (ends on progress toward the goal); a U trap
+    # needs more than the default 3 s and 0.25 m/s to get round an arm.
+    escape_time_s: 25.0
+    escape_speed_m_s: 0.6
+    follow_clearance_m: 0.3
+    max_escapes: 3

@@ -16,6 +16,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   r.get("goal_tolerance_m", p.goal_tolerance_m);
   r.get("goal_reacquire_m", p.goal_reacquire_m);
   r.get("max_input_age_s", p.max_input_age_s);
+  r.get("human_priority", p.human_priority);
 
   YamlReader f = r.child("field");
   f.get("goal_radius_m", p.field.goal_radius_m);
@@ -28,6 +29,10 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   f.get("min_distance_m", p.field.min_distance_m);
   f.get("rotation_hysteresis", p.field.rotation_hysteresis);
   f.get("rotation_side_memory_s", p.field.rotation_side_memory_s);
+  f.get("human_rotation_hysteresis", p.field.human_rotation_hysteresis);
+  f.get("sum_human_terms", p.field.sum_human_terms);
+  f.get("human_merge_angle_rad", p.field.human_merge_angle_rad);
+  f.get("human_merge_range_m", p.field.human_merge_range_m);
   YamlReader a1 = f.child("obstacle_zone");
   readShape(a1, p.field.obstacle_zone);
   f.finish();
@@ -60,6 +65,9 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   g.get("slow_in_unknown", p.governor.slow_in_unknown);
   g.get("unknown_speed_m_s", p.governor.unknown_speed_m_s);
   g.get("unknown_half_angle_rad", p.governor.unknown_half_angle_rad);
+  g.get("shape_attraction", p.governor.shape_attraction);
+  g.get("obstacle_stop", p.governor.obstacle_stop);
+  g.get("obstacle_margin_m", p.governor.obstacle_margin_m);
   g.finish();
 
   YamlReader s = r.child("stuck");
@@ -72,6 +80,8 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   s.get("escape_enabled", p.stuck.escape_enabled);
   s.get("escape_time_s", p.stuck.escape_time_s);
   s.get("escape_speed_m_s", p.stuck.escape_speed_m_s);
+  s.get("escape_until_progress", p.stuck.escape_until_progress);
+  s.get("follow_clearance_m", p.stuck.follow_clearance_m);
   s.get("max_escapes", p.stuck.max_escapes);
   s.finish();
 

@@ -47,6 +47,19 @@ void capHuman(const GovernorParams& p, double range_m, double bearing_rad, doubl
   }
 }
 
+void capObstacle(const GovernorParams& p, double range_m, double bearing_rad, double robot_radius_m, SpeedCap& cap)
+{
+  if (!(range_m < std::numeric_limits<double>::infinity()) || !std::isfinite(bearing_rad)) return;
+  const double c = std::cos(bearing_rad);
+  if (c < MIN_APPROACH_COS) return;
+  const double v = maxObstacleApproachSpeed(p, range_m - robot_radius_m) / c;
+  if (v < cap.max_forward_m_s)
+  {
+    cap.max_forward_m_s = v;
+    cap.cause = SpeedLimitCause::OBSTACLE_STOP;
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> GovernorParams::validate() const
@@ -62,6 +75,7 @@ std::vector<std::string> GovernorParams::validate() const
     e.push_back("unknown_speed_m_s must be >= 0 m/s");
   if (!(std::isfinite(unknown_half_angle_rad) && unknown_half_angle_rad > 0.0 && unknown_half_angle_rad <= PI))
     e.push_back("unknown_half_angle_rad must be in (0, pi]");
+  if (!(std::isfinite(obstacle_margin_m) && obstacle_margin_m >= 0.0)) e.push_back("obstacle_margin_m must be >= 0 m");
   return e;
 }
 
@@ -88,6 +102,18 @@ double maxApproachSpeed(const GovernorParams& p, double clearance_m)
   return 2.0 * d / (big_b + std::sqrt(big_b * big_b + 2.0 * d / b));
 }
 
+double maxObstacleApproachSpeed(const GovernorParams& p, double clearance_m)
+{
+  if (std::isnan(clearance_m)) return 0.0;
+  if (clearance_m == std::numeric_limits<double>::infinity()) return clearance_m;
+  // u T_r + u^2 / (2 b) <= s - C: the static-obstacle case of the model.
+  const double b = p.braking_decel_m_s2;
+  const double t_r = p.reaction_time_s;
+  const double d = clearance_m - p.obstacle_margin_m;
+  if (!(d > 0.0)) return 0.0;
+  return 2.0 * d / (t_r + std::sqrt(t_r * t_r + 2.0 * d / b));
+}
+
 SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, double robot_radius_m)
 {
   SpeedCap cap;
@@ -96,14 +122,22 @@ SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, 
   {
     if (perception.nearest_human.valid)
       capHuman(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m, cap);
+    if (p.obstacle_stop && perception.nearest_obstacle.valid)
+      capObstacle(p, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad, robot_radius_m,
+                  cap);
     return cap;
   }
   bool unknown_ahead = false;
   for (const ZoneReport& z : perception.zones)
   {
     if (z.decision == ZoneClass::HUMAN)
+    {
       capHuman(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
-    else if (z.decision == ZoneClass::UNKNOWN && p.slow_in_unknown && zoneAhead(z, p.unknown_half_angle_rad))
+      continue;
+    }
+    if (p.obstacle_stop && z.decision != ZoneClass::FREE)
+      capObstacle(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
+    if (z.decision == ZoneClass::UNKNOWN && p.slow_in_unknown && zoneAhead(z, p.unknown_half_angle_rad))
       unknown_ahead = true;
   }
   if (unknown_ahead && p.unknown_speed_m_s < cap.max_forward_m_s)

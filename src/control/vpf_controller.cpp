@@ -13,6 +13,11 @@ constexpr double INF = std::numeric_limits<double>::infinity();
 constexpr double SAME_GOAL_M = 1e-9;
 // |V_sum| below this has no direction: do not turn [m/s].
 constexpr double MIN_DIRECTION_M_S = 1e-9;
+// Room reserved for distinct human detections (one per zone is the most a
+// perception frame gives; more zones than this only cost an allocation).
+constexpr size_t MAX_DETECTIONS = 16;
+// Lateral crowd preference below this [-] leaves the V_roth side to the goal.
+constexpr double MIN_CROWD_PREFERENCE = 1e-6;
 
 double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
@@ -79,7 +84,9 @@ VpfController::VpfController(const VpfParams& params, const RobotConfig& robot)
     throw std::invalid_argument(what);
   }
   human_zone_model_ = params_.humanZoneModel(robot_);
+  humans_.reserve(MAX_DETECTIONS);
 }
+
 
 void VpfController::reset()
 {
@@ -115,8 +122,23 @@ VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason
   return out;
 }
 
-void VpfController::findDetections(const Perception& perception, Detection& human, Detection& obstacle) const
+void VpfController::findDetections(const Perception& perception, Detection& human, Detection& obstacle)
 {
+  humans_.clear();
+  const FieldParams& f = params_.field;
+  // Neighbouring echoes at about the same range are one person, kept at the nearer echo.
+  auto addHuman = [&](const Detection& d) {
+    for (Detection& h : humans_)
+    {
+      if (std::fabs(angleDiff(h.bearing_rad, d.bearing_rad)) <= f.human_merge_angle_rad &&
+          std::fabs(h.clearance_m - d.clearance_m) <= f.human_merge_range_m)
+      {
+        if (d.clearance_m < h.clearance_m) h = d;
+        return;
+      }
+    }
+    humans_.push_back(d);
+  };
   const ZoneShape& a0 = params_.human_zone.zone;      // A0
   const ZoneShape& a1 = params_.field.obstacle_zone;  // A1
   const double r = robot_.radius_m;
@@ -127,6 +149,7 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
     if (decision == ZoneClass::HUMAN && a0.contains(clearance, bearing_rad))
     {
       if (clearance < human.clearance_m) human = Detection{true, clearance, bearing_rad};
+      if (params_.field.sum_human_terms) addHuman(Detection{true, clearance, bearing_rad});
       return;
     }
     if (decision == ZoneClass::FREE) return;
@@ -144,6 +167,67 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
     return;
   }
   for (const ZoneReport& z : perception.zones) consider(z.decision, z.range_m, z.bearing_rad);
+  std::sort(humans_.begin(), humans_.end(),
+            [](const Detection& a, const Detection& b) { return a.clearance_m < b.clearance_m; });
+}
+
+void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception,
+                               double now_s, VpfTerms& t)
+{
+  const FieldParams& f = params_.field;
+  if (!f.sum_human_terms || humans_.size() <= 1)
+  {
+    const int side = human_side_.selectPreferred(now_s, goalSide(nearest.bearing_rad, goal_local),
+                                                 f.human_rotation_hysteresis, f.rotation_side_memory_s,
+                                                 f.rotation_hysteresis, freerSide(perception));
+    t.v_rep_human = repulsiveVelocity(f.human_gain, nearest.clearance_m, nearest.bearing_rad, f.human_decay_m,
+                                      f.min_distance_m);  // V_rephuman, eq. 9
+    t.v_rot_human = rotationalVelocity(f.human_rotation_gain, nearest.clearance_m, nearest.bearing_rad,
+                                       f.human_decay_m, f.min_distance_m, side);  // V_roth, eq. 10
+    return;
+  }
+  // Several people: pass the nearest one on the side away from the others
+  // (weighted by their eq. 9 magnitude); with no clear crowd side, the goal's.
+  const Detection& h0 = humans_.front();
+  double lateral = 0.0, total = 0.0;
+  for (size_t i = 1; i < humans_.size(); ++i)
+  {
+    const double w = repulsiveSpeed(f.human_gain, humans_[i].clearance_m, f.human_decay_m, f.min_distance_m);
+    lateral += w * std::sin(angleDiff(humans_[i].bearing_rad, h0.bearing_rad));
+    total += w;
+  }
+  const double preference = (std::fabs(lateral) > MIN_CROWD_PREFERENCE && total > 0.0)
+                                ? -lateral / total
+                                : goalSide(h0.bearing_rad, goal_local);
+  const int side = human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis,
+                                               f.rotation_side_memory_s, f.rotation_hysteresis,
+                                               freerSide(perception));
+  for (const Detection& h : humans_)
+    t.v_rep_human += repulsiveVelocity(f.human_gain, h.clearance_m, h.bearing_rad, f.human_decay_m,
+                                       f.min_distance_m);  // V_rephuman, eq. 9, per person
+  // V_roth, eq. 10, around the nearest person only: tangents of people on
+  // different sides would point in opposite directions and cancel.
+  t.v_rot_human = rotationalVelocity(f.human_rotation_gain, h0.clearance_m, h0.bearing_rad, f.human_decay_m,
+                                     f.min_distance_m, side);
+}
+
+void VpfController::shapeAttraction(const Perception& perception, Vec2& v_a) const
+{
+  const double r = robot_.radius_m;
+  auto cut = [&](double range_m, double bearing_rad) {
+    if (!(range_m < INF) || !std::isfinite(bearing_rad)) return;
+    const Vec2 u = bearingUnit(bearing_rad);
+    const double toward = v_a.dot(u);
+    const double cap = maxApproachSpeed(params_.governor, range_m - r);
+    if (toward > cap) v_a -= (toward - cap) * u;
+  };
+  if (perception.zones.empty())
+  {
+    if (perception.nearest_human.valid) cut(perception.nearest_human.range_m, perception.nearest_human.bearing_rad);
+    return;
+  }
+  for (const ZoneReport& z : perception.zones)
+    if (z.decision == ZoneClass::HUMAN) cut(z.range_m, z.bearing_rad);
 }
 
 int VpfController::freerSide(const Perception& perception) const
@@ -227,6 +311,24 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   for (const ZoneReport& z : perception.zones) perception_ok = perception_ok && zoneValuesValid(z);
   if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
+  return move(out, state, goal, params_.human_priority ? perception : withoutHumans(perception), now_s);
+}
+
+const Perception& VpfController::withoutHumans(const Perception& perception)
+{
+  no_humans_ = perception;  // reuses the capacity of the previous copy
+  for (ZoneReport& z : no_humans_.zones)
+    if (z.decision == ZoneClass::HUMAN) z.decision = ZoneClass::OBJECT;
+  if (no_humans_.nearest_human.valid &&
+      (!no_humans_.nearest_obstacle.valid || no_humans_.nearest_human.range_m < no_humans_.nearest_obstacle.range_m))
+    no_humans_.nearest_obstacle = no_humans_.nearest_human;
+  no_humans_.nearest_human = Nearest{};
+  return no_humans_;
+}
+
+VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
+                              double now_s)
+{
 
   const Vec2 goal_local = state.pose.toLocal(goal);
   const double d_goal = goalDistance(state.pose.position(), goal);  // d_goal, eq. 6
@@ -249,25 +351,26 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
 
   VpfTerms& t = out.terms;
   t.v_a = attractiveVelocity(goal_local, v_mr, f.goal_radius_m);  // V_a, eq. 7
+  if (params_.governor.enabled && params_.governor.shape_attraction) shapeAttraction(perception, t.v_a);
   if (human.valid)
   {
     // A human in A0: human terms only, obstacle terms suppressed, even at the
     // risk of touching the obstacle (the paper's extreme case).
     out.vpf_case = VpfCase::HUMAN;
-    const int side = human_side_.select(now_s, human.bearing_rad, goal_local, f.rotation_hysteresis,
-                                        f.rotation_side_memory_s);
-    t.v_rep_human = repulsiveVelocity(f.human_gain, human.clearance_m, human.bearing_rad, f.human_decay_m,
-                                      f.min_distance_m);  // V_rephuman, eq. 9
-    t.v_rot_human = rotationalVelocity(f.human_rotation_gain, human.clearance_m, human.bearing_rad,
-                                       f.human_decay_m, f.min_distance_m, side);  // V_roth, eq. 10
+    humanTerms(human, goal_local, perception, now_s, t);
   }
   else if (obstacle.valid)
   {
     out.vpf_case = VpfCase::OBSTACLE;
     if (params_.gnron.enabled && d_goal < params_.gnron.influence_m)
       out.gnron_scale = std::pow(d_goal / params_.gnron.influence_m, params_.gnron.exponent);  // Ge & Cui 2000
-    const int side = obstacle_side_.select(now_s, obstacle.bearing_rad, goal_local, f.rotation_hysteresis,
-                                           f.rotation_side_memory_s);
+    // While an escape follows the boundary, V_rot turns the escape's way.
+    int side = escape_side_;
+    if (now_s < escape_until_s_ && params_.stuck.escape_until_progress && escape_side_ != 0)
+      obstacle_side_.force(now_s, escape_side_);
+    else
+      side = obstacle_side_.select(now_s, obstacle.bearing_rad, goal_local, f.rotation_hysteresis,
+                                   f.rotation_side_memory_s);
     t.v_rep = out.gnron_scale * repulsiveVelocity(f.obstacle_gain, obstacle.clearance_m, obstacle.bearing_rad,
                                                   f.obstacle_decay_m, f.min_distance_m);  // V_rep, eq. 8
     t.v_rot = out.gnron_scale * rotationalVelocity(f.rotation_gain, obstacle.clearance_m, obstacle.bearing_rad,
@@ -277,6 +380,9 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   // Escape (beyond the paper): the attraction that led into the trap is
   // replaced by motion along the nearest obstacle (or across the goal line).
   const StuckParams& sp = params_.stuck;
+  // Leave condition of the boundary-following escape: closer to the goal than where it began.
+  if (now_s < escape_until_s_ && sp.escape_until_progress && d_goal < escape_start_d_goal_m_ - sp.min_progress_m)
+    escape_until_s_ = now_s;
   out.escaping = now_s < escape_until_s_;
   if (!out.escaping && escape_until_s_ > -INF)
   {
@@ -287,7 +393,14 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   {
     const Vec2 away_dir = obstacle.valid ? bearingUnit(obstacle.bearing_rad) : goal_local.normalized();
     const Vec2 tangent = escape_side_ > 0 ? Vec2(-away_dir.y(), away_dir.x()) : Vec2(away_dir.y(), -away_dir.x());
-    t.v_escape = sp.escape_speed_m_s * tangent;
+    Vec2 dir = tangent;
+    if (obstacle.valid && sp.escape_until_progress)
+    {
+      // Boundary following: hold follow_clearance_m from the followed obstacle.
+      const double radial = clamp((obstacle.clearance_m - sp.follow_clearance_m) / sp.follow_clearance_m, -1.0, 1.0);
+      dir = (tangent + radial * away_dir).normalized();
+    }
+    t.v_escape = sp.escape_speed_m_s * dir;
     t.v_a = Vec2::Zero();
   }
   t.v_sum = t.v_a + t.v_rep + t.v_rep_human + t.v_rot + t.v_rot_human + t.v_escape;  // V_sum, eq. 11
@@ -330,6 +443,7 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
       // First escape toward the freer side, later ones alternate.
       escape_side_ = (escapes_used_ == 1) ? freerSide(perception) : -escape_side_;
       escape_until_s_ = now_s + sp.escape_time_s;
+      escape_start_d_goal_m_ = d_goal;
     }
   }
 

@@ -27,8 +27,15 @@ std::vector<std::string> FieldParams::validate() const
   if (!positiveFinite(min_distance_m)) e.push_back("min_distance_m must be > 0 m");
   if (!(std::isfinite(rotation_hysteresis) && rotation_hysteresis >= 0.0 && rotation_hysteresis < 1.0))
     e.push_back("rotation_hysteresis must be in [0, 1)");
+  if (!(std::isfinite(human_rotation_hysteresis) && human_rotation_hysteresis >= 0.0 &&
+        human_rotation_hysteresis <= 1.0))
+    e.push_back("human_rotation_hysteresis must be in [0, 1]");
   if (!(std::isfinite(rotation_side_memory_s) && rotation_side_memory_s >= 0.0))
     e.push_back("rotation_side_memory_s must be >= 0 s");
+  if (!(std::isfinite(human_merge_angle_rad) && human_merge_angle_rad >= 0.0 && human_merge_angle_rad <= PI))
+    e.push_back("human_merge_angle_rad must be in [0, pi]");
+  if (!(std::isfinite(human_merge_range_m) && human_merge_range_m >= 0.0))
+    e.push_back("human_merge_range_m must be >= 0 m");
   for (const std::string& p : obstacle_zone.validate("obstacle_zone")) e.push_back(p);
   return e;
 }
@@ -94,6 +101,18 @@ int RotationSide::select(double now_s, double bearing_rad, const Vec2& goal_loca
     side_ = (s >= 0.0) ? 1 : -1;
   else if (s * side_ < 0.0 && std::fabs(s) > hysteresis)
     side_ = -side_;  // the goal is now clearly on the other side
+  last_used_s_ = now_s;
+  return side_;
+}
+
+int RotationSide::selectPreferred(double now_s, double preference, double hysteresis, double memory_s,
+                                  double tie_band, int tie_side)
+{
+  if (side_ != 0 && (now_s < last_used_s_ || now_s - last_used_s_ > memory_s)) side_ = 0;
+  if (side_ == 0)
+    side_ = (std::fabs(preference) < tie_band) ? (tie_side >= 0 ? 1 : -1) : (preference > 0.0 ? 1 : -1);
+  else if (preference * side_ < 0.0 && std::fabs(preference) > hysteresis)
+    side_ = -side_;  // clearly preferred on the other side now
   last_used_s_ = now_s;
   return side_;
 }

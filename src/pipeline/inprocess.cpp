@@ -3,10 +3,12 @@
 #include "human_friendly_robot/sim/ground_truth.h"
 #include "human_friendly_robot/sim/simulator.h"
 
+#include <limits>
+
 namespace hfr::pipeline {
 
 sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams& params,
-                            const FrameObserver& observer)
+                            const FrameObserver& observer, SingleSensorDetection* single)
 {
   sim::Simulator simulator(scenario, params.robot);
   Pipeline pipeline(params);
@@ -24,7 +26,15 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
       const std::vector<bool> present =
           sim::humansInZones(simulator.world(), simulator.robotPose(), sim::sectorsOf(p));
       for (size_t i = 0; i < present.size() && i < p.zones.size(); ++i)
+      {
         detection.add(present[i], p.zones[i].decision == ZoneClass::HUMAN);
+        if (!single) continue;
+        bool pir = false;
+        for (const evidence::PirFootprint& fp : pipeline.fusionCycle().zoneSensors(i).pirs)
+          pir = pir || (static_cast<size_t>(fp.pir) < f.pir_triggered.size() && f.pir_triggered[fp.pir]);
+        single->pir_only.add(present[i], pir);
+        single->sonar_only.add(present[i], p.zones[i].range_m < std::numeric_limits<double>::infinity());
+      }
     }
     if (observer) observer(simulator, pipeline);
   }

@@ -10,6 +10,16 @@ double seconds(int64_t utime) { return 1e-6 * static_cast<double>(utime); }
 
 }  // namespace
 
+const char* toString(ControllerKind kind)
+{
+  switch (kind)
+  {
+    case ControllerKind::VPF: return "vpf";
+    case ControllerKind::APF: return "apf";
+  }
+  return "unknown";
+}
+
 Pipeline::Pipeline(const PipelineParams& params)
   : params_(params),
     validator_(params.robot, params.bridge.validator),
@@ -19,6 +29,7 @@ Pipeline::Pipeline(const PipelineParams& params)
     commander_(params.robot, params.bridge)
 {
   state_.stamp_s = -1e9;  // no odometry yet: the controller reports stale input
+  if (params.controller == ControllerKind::APF) apf_.emplace(params.apf, params.robot);
 }
 
 void Pipeline::onMotorState(const MotorState& state)
@@ -42,7 +53,8 @@ std::optional<MotorCommand> Pipeline::onSensorFrame(const McuFrame& frame)
   // Same order as the ROS path: bridge -> fusion -> controller -> bridge.
   bridge::toFusionInput(frame, check_, t, fusion_in_);
   fusion_.fuse(fusion_in_, fusion_out_);
-  control_out_ = controller_.step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s);
+  control_out_ = apf_ ? apf_->step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s)
+                      : controller_.step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s);
   commander_.setTwist({control_out_.v_m_s, control_out_.omega_rad_s}, t);
   return commander_.next(t, frame.utime);
 }

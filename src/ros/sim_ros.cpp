@@ -365,7 +365,16 @@ int SimRos::run()
       sendHeartbeat();
       publishFrameOutputs(out);
       publishGroundTruth();
-      if (out.sensor_frames.empty()) continue;  // e.g. a scripted sensor dropout
+      if (out.sensor_frames.empty())
+      {
+        // A scripted sensor dropout: no frame to answer. Run in real time so
+        // that the stack's wall-clock watchdogs see the silence as they would
+        // on the robot, and apply the stop commands they send.
+        std::this_thread::sleep_for(std::chrono::microseconds(sim_->params().sensor_period_us));
+        applyPendingCommands();
+        render();
+        continue;
+      }
       const int32_t seq = out.sensor_frames.back().seq;
       const std::optional<MotorCommand> c = waitForCommand(seq, options_.lockstep_timeout_s);
       if (c)

@@ -101,6 +101,9 @@ std::vector<std::string> checkExpectations(const ExpectSpec& x, const RunMetrics
   if (x.max_time_near_human_s && m.time_within_0_45m_of_human_s > *x.max_time_near_human_s)
     f.push_back("max_time_near_human_s: " + fixed2(m.time_within_0_45m_of_human_s) + " s > " +
                 fixed2(*x.max_time_near_human_s) + " s");
+  if (x.max_fault_stop_s && m.max_fault_stop_s > *x.max_fault_stop_s)
+    f.push_back("max_fault_stop_s: still moving " + fixed2(m.max_fault_stop_s) + " s into a fault > " +
+                fixed2(*x.max_fault_stop_s) + " s");
   if (x.max_stall_s && m.max_stall_s > *x.max_stall_s)
     f.push_back("max_stall_s: " + fixed2(m.max_stall_s) + " s > " + fixed2(*x.max_stall_s) + " s");
   return f;

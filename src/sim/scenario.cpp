@@ -330,6 +330,14 @@ std::vector<std::string> Scenario::validate(double robot_radius_m) const
   need(!x.min_obstacle_clearance_m || *x.min_obstacle_clearance_m >= 0.0, "expect.min_obstacle_clearance_m: must be >= 0 m");
   need(!x.max_time_near_human_s || *x.max_time_near_human_s >= 0.0, "expect.max_time_near_human_s: must be >= 0 s");
   need(!x.max_stall_s || *x.max_stall_s >= 0.0, "expect.max_stall_s: must be >= 0 s");
+  need(!x.max_fault_stop_s || *x.max_fault_stop_s >= 0.0, "expect.max_fault_stop_s: must be >= 0 s");
+  need(!x.max_fault_stop_s || !faults.empty(), "expect.max_fault_stop_s: needs a faults list");
+  for (size_t i = 0; i < faults.size(); ++i)
+  {
+    const std::string k = "faults[" + std::to_string(i) + "]";
+    need(faults[i].from_s >= 0.0 && faults[i].from_s < duration_s, k + ".from_s: must be in [0, duration_s)");
+    need(faults[i].to_s > faults[i].from_s, k + ".to_s: must be > from_s");
+  }
 
   prefixed("sensors.sonar.", sonar.validate(), e);
   prefixed("sensors.pir.", pir.validate(), e);
@@ -382,7 +390,24 @@ Scenario parseScenario(const YAML::Node& root, const std::string& source, double
   getOptional(x, "min_obstacle_clearance_m", s.expect.min_obstacle_clearance_m);
   getOptional(x, "max_time_near_human_s", s.expect.max_time_near_human_s);
   getOptional(x, "max_stall_s", s.expect.max_stall_s);
+  getOptional(x, "max_fault_stop_s", s.expect.max_fault_stop_s);
   x.finish();
+  for (YamlReader& fr : top.list("faults"))
+  {
+    FaultSpec f;
+    std::string type;
+    fr.require("type", type);
+    if (type == "sensor_dropout")
+      f.kind = FaultSpec::Kind::SENSOR_DROPOUT;
+    else if (type == "command_loss")
+      f.kind = FaultSpec::Kind::COMMAND_LOSS;
+    else if (!type.empty())
+      fr.error("type", "must be sensor_dropout or command_loss, got '" + type + "'");
+    fr.require("from_s", f.from_s);
+    fr.require("to_s", f.to_s);
+    fr.finish();
+    s.faults.push_back(f);
+  }
   readSensors(top, s);
   top.finish();
 

@@ -64,7 +64,18 @@ int64_t Simulator::nextSensorFrameUs() const
   return (time_us_ / params_.sensor_period_us + 1) * params_.sensor_period_us;
 }
 
-void Simulator::applyCommand(const MotorCommand& command) { robot_.applyCommand(command, time_us_); }
+void Simulator::applyCommand(const MotorCommand& command)
+{
+  for (const FaultSpec& f : scenario_.faults)
+  {
+    if (f.kind == FaultSpec::Kind::COMMAND_LOSS && f.active(timeS()))
+    {
+      ++metrics_.commands_lost;
+      return;
+    }
+  }
+  robot_.applyCommand(command, time_us_);
+}
 
 const StepOutput& Simulator::step(double dt_s)
 {
@@ -80,7 +91,9 @@ const StepOutput& Simulator::runToNextSensorFrame()
 {
   out_.sensor_frames.clear();
   out_.motor_states.clear();
-  while (out_.sensor_frames.empty()) tick();
+  // Until the next frame time, even when a sensor dropout sends no frame.
+  frame_tick_ = false;
+  while (!frame_tick_) tick();
   target_us_ = time_us_;
   return out_;
 }
@@ -115,7 +128,17 @@ void Simulator::tick()
   updateMetrics(dt, before.position());
 
   if (time_us_ % params_.motor_state_period_us == 0) out_.motor_states.push_back(robot_.motorState(time_us_));
-  if (time_us_ % params_.sensor_period_us == 0) makeSensorFrame();
+  if (time_us_ % params_.sensor_period_us == 0)
+  {
+    frame_tick_ = true;
+    bool dropped = false;
+    for (const FaultSpec& f : scenario_.faults)
+      dropped = dropped || (f.kind == FaultSpec::Kind::SENSOR_DROPOUT && f.active(timeS()));
+    if (dropped)
+      ++frame_count_;  // the MCU keeps counting; the host sees a seq gap afterwards
+    else
+      makeSensorFrame();
+  }
   if (time_us_ % params_.trajectory_period_us == 0) recordTrajectory();
 }
 
@@ -172,6 +195,9 @@ void Simulator::updateMetrics(double dt_s, const Vec2& before_m)
     }
     else
       stall_run_s_ = 0.0;
+    if (moved / dt_s >= params_.stall_speed_m_s)
+      for (const FaultSpec& f : scenario_.faults)
+        if (f.active(timeS())) m.max_fault_stop_s = std::max(m.max_fault_stop_s, timeS() - f.from_s);
   }
 }
 

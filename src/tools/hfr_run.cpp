@@ -4,8 +4,15 @@
 // repeats them with seeds, writes the results and prints a summary table.
 //
 //   hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack]
-//           [--seeds N] [--results FILE] [--render FILE.avi|DIR] [--config DIR]
-//           [--quiet]
+//           [--controller vpf|vpf_no_priority|apf] [--seeds N] [--results FILE]
+//           [--render FILE.avi|DIR] [--config DIR] [--quiet] [--summary-only]
+//
+// --controller picks the benchmark baseline in process (the nodelets always
+// run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
+// vpf_no_priority = the same with vpf.human_priority false, apf = a plain
+// Khatib potential field (control::ApfController, default ApfParams).
+// After the table it prints aggregate metrics over all runs, including
+// detection precision/recall of fusion, PIR alone and sonar alone.
 #include "human_friendly_robot/config/bridge_params_yaml.h"
 #include "human_friendly_robot/config/fusion_params_yaml.h"
 #include "human_friendly_robot/config/robot_config_yaml.h"
@@ -20,6 +27,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -39,14 +48,66 @@ struct Options
   std::string results;
   std::string render;
   std::string config_dir = "config";
+  std::string controller = "vpf";
   bool quiet = false;
+  bool summary_only = false;
 };
+
+/// Sums over all runs for the aggregate summary.
+struct Totals
+{
+  int runs = 0;
+  int reached = 0;
+  int human_contacts = 0;
+  int obstacle_contacts = 0;
+  int runs_with_human_contact = 0;
+  double min_human_clearance_m = std::numeric_limits<double>::infinity();
+  double sum_min_human_clearance_m = 0.0;
+  int runs_with_human = 0;
+  double near_s = 0.0;
+  double sim_s = 0.0;
+  double sum_time_to_goal_s = 0.0;
+  int stalls = 0;  ///< runs with a stall longer than STALL_S
+  hfr::sim::DetectionCounts fusion, pir, sonar;
+};
+
+// A stall longer than this before the goal counts in the summary [s].
+constexpr double STALL_S = 3.0;
+
+double precision(const hfr::sim::DetectionCounts& d)
+{
+  return d.tp + d.fp > 0 ? static_cast<double>(d.tp) / static_cast<double>(d.tp + d.fp) : 0.0;
+}
+
+double recall(const hfr::sim::DetectionCounts& d)
+{
+  return d.tp + d.fn > 0 ? static_cast<double>(d.tp) / static_cast<double>(d.tp + d.fn) : 0.0;
+}
+
+void addCounts(hfr::sim::DetectionCounts& to, const hfr::sim::DetectionCounts& from)
+{
+  to.zone_frames += from.zone_frames;
+  to.tp += from.tp;
+  to.fp += from.fp;
+  to.fn += from.fn;
+  to.tn += from.tn;
+}
+
+std::string countsJson(const hfr::sim::DetectionCounts& d)
+{
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "{\"zone_frames\": %lld, \"tp\": %lld, \"fp\": %lld, \"fn\": %lld, \"tn\": %lld}",
+                static_cast<long long>(d.zone_frames), static_cast<long long>(d.tp), static_cast<long long>(d.fp),
+                static_cast<long long>(d.fn), static_cast<long long>(d.tn));
+  return buf;
+}
 
 int usage(const char* why)
 {
   std::fprintf(stderr,
                "%s\nusage: hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack] [--seeds N]\n"
-               "               [--results FILE] [--render FILE.avi|DIR] [--config DIR] [--quiet]\n",
+               "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
+               "               [--config DIR] [--quiet] [--summary-only]\n",
                why);
   return 2;
 }
@@ -149,11 +210,16 @@ int main(int argc, char** argv)
     else if (a == "--render") o.render = value();
     else if (a == "--config") o.config_dir = value();
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--summary-only") o.summary_only = o.quiet = true;
+    else if (a == "--controller") o.controller = value();
     else return usage(("unknown argument " + a).c_str());
   }
   if (o.scenarios.empty()) return usage("no --scenario given");
   if (o.mode != "inprocess" && o.mode != "stack") return usage("--mode must be inprocess or stack");
   if (o.seeds < 1) return usage("--seeds must be >= 1");
+  if (o.controller != "vpf" && o.controller != "vpf_no_priority" && o.controller != "apf")
+    return usage("--controller must be vpf, vpf_no_priority or apf");
+  if (o.mode == "stack" && o.controller != "vpf") return usage("--controller: the stack always runs the VPF");
 
   std::vector<std::string> files;
   for (const auto& s : o.scenarios)
@@ -164,6 +230,8 @@ int main(int argc, char** argv)
   try
   {
     params = loadParams(o.config_dir);
+    if (o.controller == "vpf_no_priority") params.vpf.human_priority = false;
+    if (o.controller == "apf") params.controller = hfr::pipeline::ControllerKind::APF;
     for (const auto& f : files) scenarios.push_back(hfr::sim::loadScenario(f, params.robot.radius_m));
   }
   catch (const hfr::config::ConfigError& e)
@@ -176,8 +244,10 @@ int main(int argc, char** argv)
   std::vector<std::string> jsons;
   int passed = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",
-              "min_h_m", "near_s", "result");
+  Totals tot;
+  if (!o.summary_only)
+    std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",
+                "min_h_m", "near_s", "result");
   for (size_t k = 0; k < total; ++k)
   {
     hfr::sim::Scenario sc = scenarios[k / o.seeds];
@@ -199,9 +269,35 @@ int main(int argc, char** argv)
           renderer->writeVideoFrame();
         };
       }
-      hfr::sim::RunResult r = hfr::pipeline::runInProcess(sc, params, observer);
+      hfr::pipeline::SingleSensorDetection single;
+      hfr::sim::RunResult r = hfr::pipeline::runInProcess(sc, params, observer, &single);
       r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
       json = hfr::sim::toJson(r);
+      // Extra keys beyond DESIGN section 6: the controller and the single-sensor detectors.
+      const size_t close = json.rfind('}');
+      if (close != std::string::npos)
+        json.insert(close, ", \"controller\": \"" + o.controller + "\", \"detection_pir_only\": " +
+                               countsJson(single.pir_only) + ", \"detection_sonar_only\": " +
+                               countsJson(single.sonar_only));
+      const hfr::sim::RunMetrics& m = r.metrics;
+      ++tot.runs;
+      tot.reached += m.reached_goal;
+      tot.human_contacts += m.human_contacts;
+      tot.obstacle_contacts += m.obstacle_contacts;
+      tot.runs_with_human_contact += m.human_contacts > 0;
+      if (std::isfinite(m.min_human_clearance_m))
+      {
+        tot.min_human_clearance_m = std::min(tot.min_human_clearance_m, m.min_human_clearance_m);
+        tot.sum_min_human_clearance_m += m.min_human_clearance_m;
+        ++tot.runs_with_human;
+      }
+      tot.near_s += m.time_within_0_45m_of_human_s;
+      tot.sim_s += m.sim_time_s;
+      if (m.reached_goal) tot.sum_time_to_goal_s += m.time_to_goal_s;
+      tot.stalls += m.max_stall_s > STALL_S;
+      if (r.detection) addCounts(tot.fusion, *r.detection);
+      addCounts(tot.pir, single.pir_only);
+      addCounts(tot.sonar, single.sonar_only);
     }
     else
     {
@@ -215,7 +311,8 @@ int main(int argc, char** argv)
     jsons.push_back(json);
     const bool ok = field(json, "passed") == "true";
     passed += ok;
-    std::printf("%-28s %5d %6s %8s %7s %7s %9s %8s  %s\n", sc.name.c_str(), sc.seed,
+    if (!o.summary_only)
+      std::printf("%-28s %5d %6s %8s %7s %7s %9s %8s  %s\n", sc.name.c_str(), sc.seed,
                 field(json, "reached_goal") == "true" ? "yes" : "no", field(json, "time_to_goal_s").c_str(),
                 field(json, "human_contacts").c_str(), field(json, "obstacle_contacts").c_str(),
                 field(json, "min_human_clearance_m").c_str(), field(json, "time_within_0_45m_of_human_s").c_str(),
@@ -236,6 +333,21 @@ int main(int argc, char** argv)
     out << "[\n";
     for (size_t i = 0; i < jsons.size(); ++i) out << "  " << jsons[i] << (i + 1 < jsons.size() ? ",\n" : "\n");
     out << "]\n";
+  }
+  if (tot.runs > 0)
+  {
+    std::printf("summary (%s, %d runs): success %.3f, human contacts %d (in %d runs), obstacle contacts %d,\n",
+                o.controller.c_str(), tot.runs, static_cast<double>(tot.reached) / tot.runs, tot.human_contacts,
+                tot.runs_with_human_contact, tot.obstacle_contacts);
+    std::printf("  min human clearance %.3f m (mean of per-run minima %.3f m), time within 0.45 m %.2f %%,\n",
+                std::isfinite(tot.min_human_clearance_m) ? tot.min_human_clearance_m : 0.0,
+                tot.runs_with_human > 0 ? tot.sum_min_human_clearance_m / tot.runs_with_human : 0.0,
+                tot.sim_s > 0.0 ? 100.0 * tot.near_s / tot.sim_s : 0.0);
+    std::printf("  mean time to goal %.2f s, runs with a stall > %.0f s: %d\n",
+                tot.reached > 0 ? tot.sum_time_to_goal_s / tot.reached : 0.0, STALL_S, tot.stalls);
+    std::printf("  detection precision/recall: fusion %.3f/%.3f, PIR alone %.3f/%.3f, sonar alone %.3f/%.3f\n",
+                precision(tot.fusion), recall(tot.fusion), precision(tot.pir), recall(tot.pir), precision(tot.sonar),
+                recall(tot.sonar));
   }
   std::printf("%d passed, %zu failed (%s, %zu runs, %.2f s wall)\n", passed, total - passed, o.mode.c_str(), total,
               wall_s);

@@ -18,6 +18,7 @@
 namespace {
 
 std::string g_scenario_file;
+constexpr double STALL_SPEED_M_S = 0.02;  // the simulator's stall speed (SimParams)
 double g_wall_timeout_s = 240.0;
 
 struct Watcher
@@ -55,6 +56,10 @@ struct Watcher
       m.reached_goal = true;
       m.time_to_goal_s = t;
     }
+    // Still moving during a scripted fault: how long after it began.
+    const double speed = std::hypot(gt->robot_velocity.linear.x, gt->robot_velocity.linear.y);
+    for (const hfr::sim::FaultSpec& f : scenario.faults)
+      if (f.active(t) && speed >= STALL_SPEED_M_S) m.max_fault_stop_s = std::max(m.max_fault_stop_s, t - f.from_s);
     m.human_contacts = static_cast<int>(gt->human_contacts);
     m.obstacle_contacts = static_cast<int>(gt->obstacle_contacts);
   }

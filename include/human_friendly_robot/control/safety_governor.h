@@ -32,6 +32,19 @@ struct GovernorParams
   bool slow_in_unknown = true;            ///< cap the speed when an UNKNOWN zone lies ahead
   double unknown_speed_m_s = 0.25;        ///< that cap [m/s]
   double unknown_half_angle_rad = 1.0472; ///< "ahead": zones overlapping +-this around +x [rad] (60 deg)
+  /// True: the attraction V_a (eq. 7) may not pull the robot toward a detected
+  /// human faster than maxApproachSpeed(); its component along each HUMAN
+  /// zone's bearing is cut to that cap before V_sum is formed, so near a person
+  /// the human terms, not the goal, set the direction. False: the cap only
+  /// limits the forward speed after the direction was chosen (the paper's V_sum).
+  bool shape_attraction = false;
+  /// True: the forward speed toward every zone with an echo that is not HUMAN
+  /// (OBJECT, UNKNOWN) is capped so the robot can stop obstacle_margin_m short
+  /// of it (same model with a static obstacle, v_h = 0). It only slows the
+  /// robot, never steers it, so it keeps obstacle contacts out of the human
+  /// case of eq. 11 (obstacle terms suppressed) without weakening human priority.
+  bool obstacle_stop = true;
+  double obstacle_margin_m = 0.03;        ///< clearance left in front of an obstacle at standstill [m]
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;
@@ -43,6 +56,7 @@ enum class SpeedLimitCause : uint8_t
   NONE = 0,              ///< no cap
   HUMAN_SEPARATION = 1,  ///< a detected human (stopping distance)
   UNKNOWN_ZONE = 2,      ///< an UNKNOWN zone ahead
+  OBSTACLE_STOP = 3,     ///< an obstacle echo ahead (stopping distance, obstacle_stop)
 };
 
 /// The governor's verdict for one perception frame.
@@ -58,6 +72,12 @@ struct SpeedCap
 ///         NaN); +inf for +inf clearance.
 double maxApproachSpeed(const GovernorParams& params, double clearance_m);
 
+/// The largest speed u [m/s] toward a static obstacle at clearance
+/// @p clearance_m [m] that lets the robot stop obstacle_margin_m short of it
+/// after its reaction time (the model above with v_h = 0 and C = obstacle_margin_m).
+/// @return 0 when already inside the margin (or NaN); +inf for +inf clearance.
+double maxObstacleApproachSpeed(const GovernorParams& params, double clearance_m);
+
 /// Distance [m] the gap closes while the robot, approaching at @p approach_m_s,
 /// reacts and brakes to a stop and the human keeps approaching (left side of
 /// the model's inequality). Used by tests and diagnostics.
@@ -65,7 +85,9 @@ double closingDistance(const GovernorParams& params, double approach_m_s);
 
 /// The forward-speed cap for a differential-drive robot that moves along +x of
 /// base_link: for every zone decided HUMAN with an echo, v cos(bearing) must not
-/// exceed maxApproachSpeed(); an UNKNOWN zone ahead caps v at unknown_speed_m_s.
+/// exceed maxApproachSpeed(); an UNKNOWN zone ahead caps v at unknown_speed_m_s;
+/// with obstacle_stop, v cos(bearing) toward every other echo must not exceed
+/// maxObstacleApproachSpeed().
 /// If perception.zones is empty, perception.nearest_human is used instead.
 /// @param robot_radius_m  to turn ranges from the base_link origin into clearances [m]
 /// @return no cap when disabled

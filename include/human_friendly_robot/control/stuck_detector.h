@@ -22,8 +22,20 @@ struct StuckParams
   int oscillation_flips = 6;           ///< this many flips inside the window means "oscillating" (2..32)
   double oscillation_min_omega_rad_s = 0.2;  ///< |omega| below this has no direction [rad/s]
   bool escape_enabled = true;          ///< false: stuck stops the robot at once (STOPPED(STUCK))
-  double escape_time_s = 3.0;          ///< how long one escape manoeuvre lasts [s]
+  /// Longest duration of one escape manoeuvre [s] (the whole of it unless
+  /// escape_until_progress ends it earlier).
+  double escape_time_s = 3.0;
   double escape_speed_m_s = 0.25;      ///< speed of the escape's tangential term [m/s]
+  /// True: the escape follows the nearest obstacle's boundary on its side
+  /// (V_rot turns the same way) and ends as soon as the robot is
+  /// min_progress_m closer to the goal than where the escape began (the leave
+  /// condition of Bug-type boundary following, Lumelsky & Stepanov 1987), or
+  /// after escape_time_s. False: it always lasts escape_time_s.
+  bool escape_until_progress = true;
+  /// With escape_until_progress: the escape term also steers toward (or away
+  /// from) the followed obstacle so its clearance stays near this [m], > 0;
+  /// without it the robot drifts off the boundary it is meant to follow.
+  double follow_clearance_m = 0.35;
   int max_escapes = 2;                 ///< stuck again after this many escapes -> STOPPED(STUCK)
 
   /// Every problem with the values; empty when valid.

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace hfr::control {
 
@@ -128,8 +129,20 @@ private:
   };
 
   VpfOutput stop(VpfOutput out, NavStatus status, StopReason reason, double now_s);
-  void findDetections(const Perception& perception, Detection& human, Detection& obstacle) const;
+  /// The step after every refusal check passed: goal tolerance, eq. 11, limits.
+  VpfOutput move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
+                 double now_s);
+  /// @p perception with every HUMAN zone (and the nearest human) turned into an obstacle.
+  const Perception& withoutHumans(const Perception& perception);
+  /// Nearest human in A0 and nearest obstacle in A1; fills humans_ with the
+  /// distinct humans in A0 (nearest first) when field.sum_human_terms.
+  void findDetections(const Perception& perception, Detection& human, Detection& obstacle);
   int freerSide(const Perception& perception) const;
+  /// The human case of eq. 11 (V_rephuman, V_roth) into @p terms.
+  void humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception, double now_s,
+                  VpfTerms& terms);
+  /// Cuts V_a's component toward every HUMAN zone to the governor's approach cap.
+  void shapeAttraction(const Perception& perception, Vec2& v_a) const;
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;
@@ -153,6 +166,11 @@ private:
   int escapes_used_ = 0;
   int escape_side_ = 0;
   double escape_until_s_ = -std::numeric_limits<double>::infinity();
+  double escape_start_d_goal_m_ = 0.0;  ///< d_goal when the running escape began [m]
+
+  std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
+  Perception no_humans_;           ///< perception with HUMAN turned into OBJECT (human_priority false)
+
 };
 
 }  // namespace hfr::control

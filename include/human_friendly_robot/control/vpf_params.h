@@ -57,6 +57,11 @@ struct VpfParams
   GovernorParams governor;      ///< speed and separation (beyond the paper)
   StuckParams stuck;            ///< stuck / oscillation detection and escape (beyond the paper)
   GnronParams gnron;            ///< repulsion scaled down near the goal (beyond the paper)
+  /// The paper's human priority. false is the benchmark baseline "VPF without
+  /// human priority": every zone decided HUMAN is treated as OBJECT, so there
+  /// is no human zone A0, no human terms (all repulsion uses the obstacle gain)
+  /// and no human-specific governor cap or attraction shaping.
+  bool human_priority = true;
   /// Goal reached when d_goal (eq. 6) is at most this [m]. Not the paper's
   /// g_rad, which shapes eq. 7: stopping 0.4 m short of every goal is not useful.
   double goal_tolerance_m = 0.10;

@@ -34,9 +34,23 @@ struct FieldParams
   /// the other side by more than this |sin| of the angle between obstacle and
   /// goal directions [-], in [0, 1) (0.26 = 15 deg).
   double rotation_hysteresis = 0.26;
+  /// As rotation_hysteresis, for V_roth [-], in [0, 1]. 1 commits to the side
+  /// chosen when the human case began until it has been absent for
+  /// rotation_side_memory_s: the robot passes people on one side instead of
+  /// re-deciding as the nearest detection jumps between zones.
+  double human_rotation_hysteresis = 0.26;
   /// The chosen side is kept for this long after the term stops acting, so a
   /// detection flickering at the zone edge does not re-choose it [s].
   double rotation_side_memory_s = 1.0;
+  /// Beyond the paper (which has one human): true sums V_rephuman and V_roth
+  /// over every distinct human in A0 and turns the common V_roth side away
+  /// from the other humans; false uses the nearest human only.
+  bool sum_human_terms = true;
+  /// Two HUMAN zone echoes whose bearings differ by at most this [rad] and...
+  double human_merge_angle_rad = 0.9;
+  /// ...whose ranges differ by at most this [m] are the same person (a body is
+  /// often seen by two neighbouring sonars), counted once at the nearer echo.
+  double human_merge_range_m = 0.3;
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;
@@ -88,6 +102,21 @@ public:
   /// An exact tie (goal straight behind or at the detection) picks +1.
   /// @param now_s  time [s]; going backwards forgets the previous side
   int select(double now_s, double bearing_rad, const Vec2& goal_local_m, double hysteresis, double memory_s);
+
+  /// As select(), with the signed preference @p preference in [-1, 1] given
+  /// directly (> 0: counter-clockwise). A new side is +1/-1 by the sign of the
+  /// preference; when |preference| is below @p tie_band it is @p tie_side
+  /// instead. A held side flips when the preference is against it by more
+  /// than @p hysteresis.
+  int selectPreferred(double now_s, double preference, double hysteresis, double memory_s, double tie_band,
+                      int tie_side);
+
+  /// Forces @p side (+1 or -1) from @p now_s on (an escape manoeuvre's side).
+  void force(double now_s, int side)
+  {
+    side_ = side;
+    last_used_s_ = now_s;
+  }
 
   /// The side currently held (0 when none).
   int side() const { return side_; }

@@ -19,11 +19,23 @@ namespace hfr::pipeline {
 /// Called after each frame's command was applied (rendering, tracing).
 using FrameObserver = std::function<void(const sim::Simulator& sim, const Pipeline& pipeline)>;
 
+/// Single-sensor detectors scored like fusion (benchmark: fusion vs PIR alone
+/// vs sonar alone), on the same frames and zones.
+struct SingleSensorDetection
+{
+  /// "Human" wherever a triggered PIR's field of view meets the zone.
+  sim::DetectionCounts pir_only;
+  /// "Human" wherever a sonar echo lies in the zone (a sonar cannot tell a
+  /// person from a thing, so every echo counts).
+  sim::DetectionCounts sonar_only;
+};
+
 /// Runs @p scenario to its end (goal or duration) with @p params. The goal is
 /// given in odom (the start pose). Detection counts compare every zone's
 /// decision with the ground truth; latency is absent (no transport).
+/// @param single  if not null: also scores the single-sensor detectors
 /// @throws std::invalid_argument on invalid params or scenario.
 sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams& params,
-                            const FrameObserver& observer = {});
+                            const FrameObserver& observer = {}, SingleSensorDetection* single = nullptr);
 
 }  // namespace hfr::pipeline

@@ -15,6 +15,7 @@
 #include "human_friendly_robot/bridge/odometry.h"
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/common/wire.h"
+#include "human_friendly_robot/control/apf_controller.h"
 #include "human_friendly_robot/control/vpf_controller.h"
 #include "human_friendly_robot/evidence/fusion_cycle.h"
 
@@ -22,12 +23,25 @@
 
 namespace hfr::pipeline {
 
+/// Which controller turns perception into the command (benchmark baselines;
+/// the nodelets always run the VPF).
+enum class ControllerKind
+{
+  VPF = 0,  ///< the paper's VPF with human priority (vpf.human_priority decides the baseline variant)
+  APF = 1,  ///< plain artificial potential field (Khatib 1986), control::ApfController
+};
+
+/// "vpf" / "apf".
+const char* toString(ControllerKind kind);
+
 struct PipelineParams
 {
   RobotConfig robot = RobotConfig::reference();
   evidence::FusionParams fusion;
   control::VpfParams vpf;
   bridge::BridgeParams bridge;
+  ControllerKind controller = ControllerKind::VPF;
+  control::ApfParams apf;  ///< used when controller is APF
 };
 
 class Pipeline
@@ -48,6 +62,8 @@ public:
   std::optional<MotorCommand> onSensorFrame(const McuFrame& frame);
 
   const evidence::FusionOutput& fusion() const { return fusion_out_; }
+  /// The fusion core (zone geometry and sensor footprints).
+  const evidence::FusionCycle& fusionCycle() const { return fusion_; }
   const control::VpfOutput& control() const { return control_out_; }
   const bridge::FrameCheck& lastCheck() const { return check_; }
   const bridge::Odometry& odometry() const { return odometry_; }
@@ -57,6 +73,7 @@ private:
   bridge::FrameValidator validator_;
   evidence::FusionCycle fusion_;
   control::VpfController controller_;
+  std::optional<control::ApfController> apf_;  ///< set when params.controller is APF
   bridge::Odometry odometry_;
   bridge::MotorCommander commander_;
   std::optional<Vec2> goal_;

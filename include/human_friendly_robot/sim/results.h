@@ -27,6 +27,10 @@ struct RunMetrics
   double min_obstacle_clearance_m = std::numeric_limits<double>::infinity();  ///< obstacles and walls [m], >= 0
   double time_within_0_45m_of_human_s = 0.0;  ///< time with some human gap below SimParams::near_human_m [s]
   double max_stall_s = 0.0;           ///< longest stretch slower than stall_speed_m_s before the goal [s]
+  /// Over the scenario's faults: the latest time after a fault began at
+  /// which the robot still moved faster than stall_speed_m_s [s]; 0 without faults.
+  double max_fault_stop_s = 0.0;
+  int commands_lost = 0;              ///< motor commands dropped by command_loss faults
   double min_goal_distance_m = std::numeric_limits<double>::infinity();  ///< closest approach to the goal [m]
 };
 

@@ -76,6 +76,21 @@ struct HumanSpec
   bool reactive = false;           ///< social-force walker (HumanModelParams)
 };
 
+/// A scripted failure during a run (scenario key `faults`).
+struct FaultSpec
+{
+  enum class Kind
+  {
+    SENSOR_DROPOUT,  ///< `sensor_dropout`: the MCU sends no frames (its seq keeps counting)
+    COMMAND_LOSS,    ///< `command_loss`: motor commands never reach the driver
+  };
+  Kind kind = Kind::SENSOR_DROPOUT;
+  double from_s = 0.0;  ///< start, sim time [s], >= 0
+  double to_s = 0.0;    ///< end [s], > from_s
+
+  bool active(double t_s) const { return t_s >= from_s && t_s < to_s; }
+};
+
 /// What a scenario check asserts; unset members are not checked.
 struct ExpectSpec
 {
@@ -87,6 +102,9 @@ struct ExpectSpec
   std::optional<double> min_obstacle_clearance_m;   ///< min obstacle gap >= this [m]
   std::optional<double> max_time_near_human_s;      ///< time_within_0_45m_of_human_s <= this [s]
   std::optional<double> max_stall_s;                ///< max_stall_s <= this [s]
+  /// During every fault the robot is stopped (slower than stall_speed_m_s)
+  /// at most this long after the fault began, and stays stopped [s].
+  std::optional<double> max_fault_stop_s;
 };
 
 /// A whole scenario.
@@ -105,6 +123,7 @@ struct Scenario
   Vec2 goal_m = Vec2(7.0, 3.0);           ///< [m]
   double goal_tolerance_m = 0.4;          ///< paper g_rad [m], > 0
   ExpectSpec expect;
+  std::vector<FaultSpec> faults;
   SonarModelParams sonar;
   PirModelParams pir;
   EncoderParams encoders;

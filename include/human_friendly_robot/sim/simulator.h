@@ -113,6 +113,7 @@ private:
   int64_t target_us_ = 0;
   int64_t frame_count_ = 0;
   int sonar_every_ = 1;  // sensor frames per sonar firing
+  bool frame_tick_ = false;  // a sensor period ended in the last tick (frame sent or dropped)
   RobotMotion motion_;
   RunMetrics metrics_;
   std::vector<char> human_contact_;
