@@ -248,6 +248,18 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(${_t} DEPENDENCIES ${HFR_ROSTEST_TARGETS} hfr_nodelets lcm_test_peer)
   endforeach()
 
+  # Log replay: a log of known content made at build time, replayed into the bridge.
+  set(HFR_REPLAY_LOG ${CMAKE_CURRENT_BINARY_DIR}/replay_test.lcmlog)
+  add_custom_command(OUTPUT ${HFR_REPLAY_LOG}
+    COMMAND lcm_test_peer write-log ${HFR_REPLAY_LOG} 10
+    DEPENDS lcm_test_peer COMMENT "writing the replay test log")
+  add_custom_target(hfr_replay_log DEPENDS ${HFR_REPLAY_LOG})
+  add_executable(bridge_replay_test test/replay/bridge_replay_test.cpp)
+  target_link_libraries(bridge_replay_test hfr_nodelets hfr_test_support ${GTEST_LIBRARIES})
+  target_compile_options(bridge_replay_test PRIVATE ${HFR_WARNINGS})
+  add_dependencies(bridge_replay_test hfr_replay_log ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest(test/replay/bridge_replay.test ARGS log:=${HFR_REPLAY_LOG} DEPENDENCIES bridge_replay_test hfr_nodelets)
+
   # Scenario checks: one template, registered once per scenario file.
   add_executable(scenario_check test/scenario/scenario_check.cpp)
   target_link_libraries(scenario_check hfr_nodelets ${GTEST_LIBRARIES})

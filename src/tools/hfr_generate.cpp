@@ -14,6 +14,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -109,8 +110,11 @@ void drawKind(Gen& g, Draw& d)
   }
   else if (d.kind == "overtaking")
   {
-    // A slower person ahead walking the same way.
-    Human hu{g.u(2.6, 3.4), d.sy + g.u(-0.2, 0.2), 0.25, g.u(0.15, 0.35), {{7.6, d.gy + g.u(-1.2, 1.2)}}};
+    // A slower person ahead walking the same way, to a spot well clear of the
+    // goal (a person standing at the goal makes it unreachable, not a test).
+    const double end_y = d.gy + (g.b(0.5) ? 1.0 : -1.0) * g.u(1.5, 2.2);
+    Human hu{g.u(2.6, 3.4), d.sy + g.u(-0.2, 0.2), 0.25, g.u(0.15, 0.35),
+             {{7.6, std::min(std::max(end_y, 0.6), d.h - 0.6)}}};
     d.humans.push_back(hu);
   }
   else if (d.kind == "corridor")

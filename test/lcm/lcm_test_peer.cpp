@@ -5,13 +5,20 @@
 //                                 with HEARTBEAT_MCU until the first frame.
 //   lcm_test_peer publish-all     publish every channel of the wire contract,
 //                                 plus undecodable bytes on JUNK, for 3 s.
-// The LCM URL is HFR_LCM_URL; it refuses to run outside scripts/netns.
+//   lcm_test_peer write-log FILE SECONDS
+//                                 write an LCM log (as lcm-logger would) of a
+//                                 sensor MCU at 20 Hz and a driver at 50 Hz with
+//                                 a known pattern (replayFrame / replayState), for
+//                                 the bridge replay rostest. Sends nothing.
+// The LCM URL is HFR_LCM_URL; the sending modes refuse to run outside scripts/netns.
 #include "netns_guard.h"
+#include "replay_pattern.h"
 
 #include <hfr_lcm/heartbeat_t.hpp>
 #include <hfr_lcm/motor_command_t.hpp>
 #include <hfr_lcm/motor_state_t.hpp>
 #include <hfr_lcm/sensor_frame_t.hpp>
+#include <lcm/eventlog.h>
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
@@ -124,10 +131,52 @@ int runPublishAll(lcm::LCM& lcm)
   return 0;
 }
 
+template <class T>
+bool writeEvent(lcm_eventlog_t* log, int64_t& eventnum, int64_t utime, const char* channel, const T& msg)
+{
+  std::vector<uint8_t> buf(static_cast<size_t>(msg.getEncodedSize()));
+  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  lcm_eventlog_event_t e{};
+  e.eventnum = eventnum++;
+  e.timestamp = utime;
+  e.channellen = static_cast<int32_t>(std::strlen(channel));
+  e.channel = const_cast<char*>(channel);
+  e.datalen = static_cast<int32_t>(buf.size());
+  e.data = buf.data();
+  return lcm_eventlog_write_event(log, &e) == 0;
+}
+
+int writeLog(const char* file, double seconds)
+{
+  lcm_eventlog_t* log = lcm_eventlog_create(file, "w");
+  if (!log) return 2;
+  int64_t eventnum = 0;
+  const int64_t t0 = 1700000000000000LL;  // log timestamps: any epoch, 1 us resolution
+  bool ok = true;
+  for (int64_t us = 0; us <= static_cast<int64_t>(seconds * 1e6); us += 10000)
+  {
+    if (us % 20000 == 0)
+    {
+      hfr_lcm::motor_state_t s{};
+      hfr::test::replayState(static_cast<int32_t>(us / 20000), s);
+      ok = ok && writeEvent(log, eventnum, t0 + us, "MOTOR_STATE", s);
+    }
+    if (us % 50000 == 0)
+    {
+      hfr_lcm::sensor_frame_t f{};
+      hfr::test::replayFrame(static_cast<int32_t>(us / 50000), f);
+      ok = ok && writeEvent(log, eventnum, t0 + us, "SENSOR_FRAME", f);
+    }
+  }
+  lcm_eventlog_destroy(log);
+  return ok ? 0 : 3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
+  if (argc == 4 && std::strcmp(argv[1], "write-log") == 0) return writeLog(argv[2], std::atof(argv[3]));
   std::string why;
   if (!hfr::test::insidePrivateNetns(why))
   {
