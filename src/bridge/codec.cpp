@@ -45,7 +45,8 @@ void toLcm(const Heartbeat& in, hfr_lcm::heartbeat_t& out)
 {
   out.utime = in.utime;
   out.seq = in.seq;
-  out.name = in.name;
+  // An LCM string ends at its first NUL: keep the name decodable.
+  out.name = in.name.substr(0, in.name.find('\0'));
   out.state = static_cast<int8_t>(in.state);
   out.uptime_ms = in.uptime_ms;
 }
@@ -171,6 +172,20 @@ bool decode(const void* data, size_t size, MotorState& out, std::string& error)
 
 bool decode(const void* data, size_t size, Heartbeat& out, std::string& error)
 {
+  // lcm-gen's string decoder trusts a negative length (INT32_MIN overflows
+  // len - 1 and reads 2 GiB): refuse it first. Layout: hash(8) utime(8)
+  // seq(4) name length(4, big-endian, counting the terminating NUL).
+  constexpr size_t NAME_LENGTH_OFFSET = 8 + 8 + 4;
+  if (data && size >= NAME_LENGTH_OFFSET + 4)
+  {
+    const auto* b = static_cast<const uint8_t*>(data) + NAME_LENGTH_OFFSET;
+    const int32_t n = static_cast<int32_t>((uint32_t{b[0]} << 24) | (uint32_t{b[1]} << 16) | (uint32_t{b[2]} << 8) | b[3]);
+    if (n < 1)
+    {
+      error = "heartbeat_t: bad name length " + std::to_string(n);
+      return false;
+    }
+  }
   return decodeAs<hfr_lcm::heartbeat_t>(data, size, out, error, "heartbeat_t");
 }
 

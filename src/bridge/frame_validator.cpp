@@ -1,6 +1,8 @@
 #include "human_friendly_robot/bridge/frame_validator.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace hfr::bridge {
@@ -100,10 +102,11 @@ FrameCheck FrameValidator::check(const McuFrame& f)
     else if (d > 1)
     {
       c.problems |= SEQ_GAP;
-      c.lost_frames = static_cast<int32_t>(d - 1);
+      c.lost_frames = static_cast<int32_t>(std::min<int64_t>(d - 1, INT32_MAX));
       counters_.lost_frames += static_cast<uint64_t>(d - 1);
     }
-    const double dt_s = 1e-6 * static_cast<double>(f.utime - last_utime_);
+    // In double: the difference of two wire values may overflow int64.
+    const double dt_s = 1e-6 * (static_cast<double>(f.utime) - static_cast<double>(last_utime_));
     if (!(c.problems & SEQ_RESET))
     {
       if (dt_s < 0.0)

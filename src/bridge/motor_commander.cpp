@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace hfr::bridge {
@@ -19,6 +20,35 @@ std::string describeStopReasons(uint32_t r)
   return s;
 }
 
+bool lcmUrlStaysOnHost(const std::string& url, std::string& why)
+{
+  if (url.rfind("udpm://", 0) != 0) return true;
+  const size_t q = url.find('?');
+  bool has_ttl = false;
+  std::string query = q == std::string::npos ? "" : url.substr(q + 1);
+  size_t start = 0;
+  while (start <= query.size() && !query.empty())
+  {
+    const size_t end = std::min(query.find('&', start), query.size());
+    const std::string item = query.substr(start, end - start);
+    if (item.rfind("ttl=", 0) == 0)
+    {
+      has_ttl = true;
+      const std::string value = item.substr(4);
+      char* stop = nullptr;
+      const long ttl = std::strtol(value.c_str(), &stop, 0);
+      if (value.empty() || *stop != '\0' || ttl != 0)
+      {
+        why = "a udpm URL must carry ttl=0 so that nothing leaves this host, got ttl '" + value + "' in '" + url + "'";
+        return false;
+      }
+    }
+    start = end + 1;
+  }
+  if (!has_ttl) why = "a udpm URL must carry ttl=0 so that nothing leaves this host (got '" + url + "')";
+  return has_ttl;
+}
+
 std::vector<std::string> BridgeParams::validate() const
 {
   std::vector<std::string> e;
@@ -26,8 +56,8 @@ std::vector<std::string> BridgeParams::validate() const
     if (!(std::isfinite(v) && v > 0.0)) e.push_back(std::string(name) + " must be > 0");
   };
   if (lcm_url.empty()) e.push_back("lcm_url must not be empty");
-  if (lcm_url.rfind("udpm://", 0) == 0 && lcm_url.find("ttl=0") == std::string::npos)
-    e.push_back("lcm_url: a udpm URL must carry ttl=0 so that nothing leaves this host (got '" + lcm_url + "')");
+  std::string why;
+  if (!lcmUrlStaysOnHost(lcm_url, why)) e.push_back("lcm_url: " + why);
   positive(frame_period_s, "frame_period_s");
   positive(cmd_vel_timeout_s, "cmd_vel_timeout_s");
   positive(motor_state_timeout_s, "motor_state_timeout_s");
@@ -44,7 +74,8 @@ MotorCommander::MotorCommander(const RobotConfig& robot, const BridgeParams& par
   : drive_(robot.drive), params_(params), cmd_watchdog_(params.cmd_vel_timeout_s),
     sensor_watchdog_(params.sensorTimeout())
 {
-  const std::vector<std::string> problems = params.validate();
+  std::vector<std::string> problems = params.validate();
+  for (const std::string& p : robot.validate()) problems.push_back(p);
   if (!problems.empty()) throw std::invalid_argument("MotorCommander: " + problems.front());
 }
 

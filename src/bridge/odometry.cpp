@@ -38,7 +38,8 @@ OdomUpdate Odometry::update(int32_t left_ticks, int32_t right_ticks, int64_t uti
   }
   const double dl = tickDelta(last_left_, left_ticks) * rad_per_tick_;   // wheel angle [rad]
   const double dr = tickDelta(last_right_, right_ticks) * rad_per_tick_;
-  const double dt_s = 1e-6 * static_cast<double>(utime - last_utime_);
+  // In double: the difference of two wire values may overflow int64.
+  const double dt_s = 1e-6 * (static_cast<double>(utime) - static_cast<double>(last_utime_));
   const bool time_ok = dt_s > 0.0 && dt_s <= 1.0;
   // With a sane dt, the wheels cannot have turned faster than twice their limit.
   const double max_angle = 2.0 * kinematics_.config().max_wheel_speed_rad_s * (time_ok ? dt_s : 1.0);

@@ -64,6 +64,12 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater
   frame_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
       diagnostic_updater::FrequencyStatusParam(&frame_rate_min_hz_, &frame_rate_max_hz_, 0.0, 10), "sensor frames");
   updater_.add(*frame_rate_);
+  // The driver sends at >= 50 Hz; a slower stream makes odometry coarse.
+  state_rate_min_hz_ = 0.8 / 0.02;
+  state_rate_max_hz_ = 1e6;
+  state_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+      diagnostic_updater::FrequencyStatusParam(&state_rate_min_hz_, &state_rate_max_hz_, 0.0, 10), "motor states");
+  updater_.add(*state_rate_);
   updater_.add("lcm bridge", this, &BridgeRos::diagnose);
 
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BridgeRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
@@ -161,6 +167,7 @@ void BridgeRos::onMotorState(const uint8_t* data, size_t size)
     toMsg(odometry_->pose(), odometry_->twist(), robot_,
           params_.stamp_from_peer_clock ? peerStamp(state.utime) : ros::Time::now(), *odom, tf);
   }
+  state_rate_->tick();
   odom_pub_.publish(boost::shared_ptr<const nav_msgs::Odometry>(odom));
   tf_.sendTransform(tf);
 }

@@ -1,5 +1,6 @@
 #include "human_friendly_robot/ros/sim_ros.h"
 
+#include "human_friendly_robot/bridge/bridge_params.h"
 #include "human_friendly_robot/bridge/codec.h"
 #include "human_friendly_robot/config/robot_config_yaml.h"
 #include "human_friendly_robot/ros/conversions.h"
@@ -59,8 +60,8 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
     if (!(o.rate > 0.0)) r.error("rate", "must be > 0");
     if (!(o.lockstep_timeout_s > 0.0)) r.error("lockstep_timeout_s", "must be > 0");
     if (!(o.startup_timeout_s > 0.0)) r.error("startup_timeout_s", "must be > 0");
-    if (o.lcm_url.rfind("udpm://", 0) == 0 && o.lcm_url.find("ttl=0") == std::string::npos)
-      r.error("lcm_url", "a udpm URL must carry ttl=0 so that nothing leaves this host");
+    std::string why;
+    if (!bridge::lcmUrlStaysOnHost(o.lcm_url, why)) r.error("lcm_url", why);
     if (!(o.pixels_per_m > 0.0)) r.error("pixels_per_m", "must be > 0");
     for (size_t i = 1; i < o.snapshot_times_s.size(); ++i)
       if (o.snapshot_times_s[i] < o.snapshot_times_s[i - 1]) r.error("snapshot_times_s", "must be increasing");

@@ -10,6 +10,12 @@
 
 namespace hfr::bridge {
 
+/// True when traffic on @p url cannot leave this host: not a udpm URL, or a
+/// udpm URL whose every `ttl` query value reads as 0 the way LCM reads it
+/// (strtol base 0, so "ttl=01" or "ttl=0x1" are not 0) and that has one.
+/// Otherwise false with the reason in @p why.
+bool lcmUrlStaysOnHost(const std::string& url, std::string& why);
+
 struct BridgeParams
 {
   /// LCM provider URL: udpm on the robot (ttl=0 keeps it on this host),

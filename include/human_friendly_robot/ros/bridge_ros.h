@@ -82,7 +82,9 @@ private:
   tf2_ros::StaticTransformBroadcaster static_tf_;
   diagnostic_updater::Updater updater_;
   double frame_rate_min_hz_ = 0.0, frame_rate_max_hz_ = 0.0;
+  double state_rate_min_hz_ = 0.0, state_rate_max_hz_ = 0.0;
   std::unique_ptr<diagnostic_updater::FrequencyStatus> frame_rate_;
+  std::unique_ptr<diagnostic_updater::FrequencyStatus> state_rate_;
   std::unique_ptr<bridge::LcmLink> link_;  // last: destroyed (thread joined) first
 };
 

@@ -79,13 +79,11 @@ TEST(BridgeParams, OtherProvidersNeedNoTtl)
   EXPECT_TRUE(mentions(p.validate(), "lcm_url must not be empty"));
 }
 
-// BUG (motor_commander.cpp, BridgeParams::validate, the ttl check): it looks for
+// Regression (fixed; found by the fuzz targets and review) (motor_commander.cpp, BridgeParams::validate, the ttl check): it looked for
 // the substring "ttl=0", but LCM reads the value with strtol(value, &end, 0), so
 // "ttl=01" (octal 1), "ttl=0x1" and "ttl=05" pass validation and give a TTL > 0:
-// multicast may leave the host. Re-enable after parsing the query: split the part
-// after '?' on '&', and require every "ttl" value to parse completely (strtol base
-// 0) to 0 and at least one to be present.
-TEST(BridgeParams, DISABLED_UdpmUrlWithANonZeroTtlSpelledWithZeroIsRefused)
+// multicast may leave the host.
+TEST(BridgeParams, UdpmUrlWithANonZeroTtlSpelledWithZeroIsRefused)
 {
   for (const char* url : {"udpm://239.255.76.67:7667?ttl=01", "udpm://239.255.76.67:7667?ttl=0x1",
                           "udpm://239.255.76.67:7667?ttl=05"})
@@ -130,6 +128,7 @@ bridge:
   mcu_heartbeat_timeout_s: 6.0
   driver_timeout_ms: 250
   sonar_field_of_view_margin: 1.2
+  stamp_from_peer_clock: true
   validator: {range_tolerance_m: 0.1, max_utime_jump_s: 2.0, reset_threshold: 50}
 )",
                                           p);
@@ -143,6 +142,7 @@ bridge:
   EXPECT_NEAR(p.mcu_heartbeat_timeout_s, 6.0, EXACT);
   EXPECT_EQ(p.driver_timeout_ms, 250);
   EXPECT_NEAR(p.sonar_field_of_view_margin, 1.2, EXACT);
+  EXPECT_TRUE(p.stamp_from_peer_clock);
   EXPECT_NEAR(p.validator.range_tolerance_m, 0.1, EXACT);
   EXPECT_NEAR(p.validator.max_utime_jump_s, 2.0, EXACT);
   EXPECT_EQ(p.validator.reset_threshold, 50);
@@ -173,12 +173,15 @@ TEST(BridgeParamsYaml, UnknownKeysAreErrors)
 TEST(BridgeParamsYaml, WrongTypesAreErrors)
 {
   bridge::BridgeParams p;
-  const std::vector<std::string> e =
-      load("bridge: {frame_period_s: fast, sensor_timeout_frames: 2.5, lcm_url: [a, b], validator: 3}", p);
+  const std::vector<std::string> e = load(
+      "bridge: {frame_period_s: fast, sensor_timeout_frames: 2.5, lcm_url: [a, b], stamp_from_peer_clock: yes, "
+      "validator: 3}",
+      p);
   EXPECT_TRUE(mentions(e, "bridge.yaml: bridge.frame_period_s: expected a number, got 'fast'")) << joined(e);
   EXPECT_TRUE(mentions(e, "bridge.yaml: bridge.sensor_timeout_frames: expected an integer, got '2.5'")) << joined(e);
   EXPECT_TRUE(mentions(e, "bridge.yaml: bridge.lcm_url: expected a string, got a list")) << joined(e);
   EXPECT_TRUE(mentions(e, "bridge.yaml: bridge.validator: expected a mapping, got '3'")) << joined(e);
+  EXPECT_TRUE(mentions(e, "bridge.yaml: bridge.stamp_from_peer_clock: expected true or false, got 'yes'")) << joined(e);
   // The values stay at their defaults.
   EXPECT_NEAR(p.frame_period_s, 0.05, EXACT);
   EXPECT_EQ(p.sensor_timeout_frames, 3);

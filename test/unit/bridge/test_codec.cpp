@@ -353,11 +353,10 @@ TEST(Codec, HeartbeatWithEmptyAndLongNamesRoundTrips)
   }
 }
 
-// BUG (codec.cpp, toLcm(const Heartbeat&) / encodeAs): a name with an embedded
+// Regression (fixed; found by the fuzz targets and review) (codec.cpp, toLcm(const Heartbeat&) / encodeAs): a name with an embedded
 // NUL is sized by name.size() but written by LCM as strlen + 1, so encode()
 // returns a payload with stray trailing zero bytes that decode() refuses.
-// Re-enable after truncating the name at the first NUL in toLcm().
-TEST(Codec, DISABLED_HeartbeatNameWithNulReencodesDecodably)
+TEST(Codec, HeartbeatNameWithNulReencodesDecodably)
 {
   Heartbeat in = sampleHeartbeat();
   in.name = std::string("mcu\0junk", 8);
@@ -505,12 +504,12 @@ TEST(Codec, DecodeRefusesBadHeartbeatNameLengths)
   }
 }
 
-// BUG (codec.cpp, decode(Heartbeat) via lcm-gen's heartbeat_t::_decodeNoHash):
+// Regression (fixed; found by the fuzz targets and review) (codec.cpp, decode(Heartbeat) via lcm-gen's heartbeat_t::_decodeNoHash):
 // a name length of INT32_MIN passes the generated `len > maxlen - pos` check,
 // then `len - 1` overflows (UB) to INT32_MAX and name.assign() copies 2 GiB from
 // the small buffer: a heap over-read / crash from one bad packet. Found by
 // fuzz_heartbeat. Disabled because it crashes the test binary.
-TEST(Codec, DISABLED_DecodeRefusesMostNegativeHeartbeatNameLength)
+TEST(Codec, DecodeRefusesMostNegativeHeartbeatNameLength)
 {
   std::vector<uint8_t> b = bridge::encode(sampleHeartbeat());
   putInt32(b, NAME_LENGTH_OFFSET, std::numeric_limits<int32_t>::min());

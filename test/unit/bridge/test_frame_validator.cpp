@@ -260,11 +260,10 @@ TEST(FrameValidator, LostFramesAccumulateInTheCounters)
   EXPECT_EQ(v.counters().frames, 4u);
 }
 
-// BUG (frame_validator.cpp, the SEQ_GAP branch): the gap is computed in int64
+// Regression (fixed; found by the fuzz targets and review) (frame_validator.cpp, the SEQ_GAP branch): the gap is computed in int64
 // but stored with static_cast<int32_t>, so a gap above INT32_MAX comes out
 // negative (here -2) while counters().lost_frames adds the true value.
-// Re-enable after clamping: std::min<int64_t>(d - 1, INT32_MAX).
-TEST(FrameValidator, DISABLED_HugeSeqGapNeverReportsNegativeLostFrames)
+TEST(FrameValidator, HugeSeqGapNeverReportsNegativeLostFrames)
 {
   bridge::FrameValidator v(robot());
   v.check(cleanFrame(std::numeric_limits<int32_t>::min(), FIRST_UTIME_US));
@@ -333,12 +332,11 @@ TEST(FrameValidator, ClockProblemsAreCounted)
   EXPECT_EQ(v.counters().clock_problems, 2u);
 }
 
-// BUG (frame_validator.cpp:106, and odometry.cpp:41 likewise): `f.utime -
+// Regression (fixed; found by the fuzz targets and review) (frame_validator.cpp:106, and odometry.cpp:41 likewise): `f.utime -
 // last_utime_` is int64 subtraction on wire values and overflows (UB, found by
 // fuzz_sensor_frame); in practice it wraps, so a clock that steps back to
-// INT64_MIN reads as a forward jump. Re-enable after computing the difference
-// in double: 1e-6 * (static_cast<double>(f.utime) - static_cast<double>(last_utime_)).
-TEST(FrameValidator, DISABLED_ClockSteppingBackToTheMostNegativeUtimeIsBackwards)
+// INT64_MIN reads as a forward jump.
+TEST(FrameValidator, ClockSteppingBackToTheMostNegativeUtimeIsBackwards)
 {
   bridge::FrameValidator v = primed();
   const bridge::FrameCheck c = v.check(cleanFrame(FIRST_SEQ + 1, std::numeric_limits<int64_t>::min()));

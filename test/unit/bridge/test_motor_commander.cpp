@@ -315,21 +315,53 @@ TEST(MotorCommander, StopIsImmediateAndDrivingRampsUpAgain)
   EXPECT_NEAR(tick(m, 0.20, 5, CRUISE).left_rad_s, STEP_PER_PERIOD_RAD_S, SPEED_TOL);  // from zero
 }
 
-// BUG (motor_commander.cpp, MotorCommander::next, the dt_s line): two commands
-// at the same instant (or with the time going back) give dt_s <= 0, which
-// DiffDrive::limit takes as "speed limit only": the acceleration limit is
-// skipped and the second command jumps straight to the target (10 rad/s here).
-// Re-enable after: when dt_s <= 0 and not stopping, keep last_wheels_ (no
-// change allowed), e.g. `const WheelSpeeds w = stop ? WheelSpeeds{} : dt_s > 0.0
-// ? drive_.limit(target, last_wheels_, dt_s) : last_wheels_;`.
-TEST(MotorCommander, DISABLED_AccelerationLimitHoldsForCommandsAtTheSameInstant)
+TEST(MotorCommander, SecondCommandForTheSameFrameRepeatsTheWheels)
 {
   bridge::MotorCommander m(robot(), {});
   EXPECT_NEAR(tick(m, 0.10, 1, CRUISE).left_rad_s, STEP_PER_PERIOD_RAD_S, SPEED_TOL);
+  // No new frame: no MCU time has passed, so no change is allowed, whatever the host clock says.
   const hfr::MotorCommand again = m.next(0.10, 0);
-  EXPECT_LE(again.left_rad_s, STEP_PER_PERIOD_RAD_S + SPEED_TOL);
+  EXPECT_TRUE(again.enable);
+  EXPECT_NEAR(again.left_rad_s, STEP_PER_PERIOD_RAD_S, SPEED_TOL);
+  const hfr::MotorCommand later = m.next(0.14, 0);
+  EXPECT_NEAR(later.left_rad_s, STEP_PER_PERIOD_RAD_S, SPEED_TOL);
   const hfr::MotorCommand earlier = m.next(0.09, 0);
-  EXPECT_LE(earlier.left_rad_s, STEP_PER_PERIOD_RAD_S + SPEED_TOL);
+  EXPECT_NEAR(earlier.right_rad_s, STEP_PER_PERIOD_RAD_S, SPEED_TOL);
+}
+
+TEST(MotorCommander, AccelerationFollowsTheMcuFrameClock)
+{
+  bridge::MotorCommander m(robot(), {});
+  // The host runs at an irregular pace; the MCU stamps its frames 0.025 s apart.
+  const double host_s[] = {0.0, 0.01, 0.13, 0.14, 0.30, 0.31};
+  const double frame_step_s = 0.025;
+  const double accel = robot().drive.max_wheel_accel_rad_s2;
+  double expected = STEP_PER_PERIOD_RAD_S;  // the first command counts one frame period
+  for (int i = 0; i < 6; ++i)
+  {
+    m.sensorFrame(i, host_s[i], 100.0 + i * frame_step_s);
+    m.setTwist(CRUISE, host_s[i]);
+    const hfr::MotorCommand c = m.next(host_s[i], 0);
+    EXPECT_NEAR(c.left_rad_s, expected, SPEED_TOL) << "command " << i;
+    EXPECT_NEAR(c.right_rad_s, expected, SPEED_TOL) << "command " << i;
+    expected += accel * frame_step_s;
+  }
+}
+
+TEST(MotorCommander, McuClockGoingBackCountsAsOnePeriod)
+{
+  bridge::MotorCommander m(robot(), {});
+  m.sensorFrame(1, 0.00, 50.00);
+  m.setTwist(CRUISE, 0.00);
+  EXPECT_NEAR(m.next(0.00, 0).left_rad_s, 1.0, SPEED_TOL);
+  m.sensorFrame(2, 0.05, 50.05);
+  EXPECT_NEAR(m.next(0.05, 0).left_rad_s, 2.0, SPEED_TOL);
+  // The MCU rebooted: its clock restarts near zero.
+  m.sensorFrame(0, 0.10, 0.0);
+  m.setTwist(CRUISE, 0.10);
+  EXPECT_NEAR(m.next(0.10, 0).left_rad_s, 2.0 + STEP_PER_PERIOD_RAD_S, SPEED_TOL);
+  m.sensorFrame(1, 0.15, 0.05);
+  EXPECT_NEAR(m.next(0.15, 0).left_rad_s, 3.0 + STEP_PER_PERIOD_RAD_S, SPEED_TOL);
 }
 
 TEST(MotorCommander, DescribesStopReasons)

@@ -202,12 +202,11 @@ TEST(Odometry, TimeThatDoesNotAdvanceMovesThePoseButKeepsTheTwist)
   EXPECT_NEAR(odom.twist().v_m_s, metres(10) / STEP_S, TWIST_TOL);
 }
 
-// BUG (odometry.cpp:41): `utime - last_utime_` is int64 subtraction on wire
+// Regression (fixed; found by the fuzz targets and review) (odometry.cpp:41): `utime - last_utime_` is int64 subtraction on wire
 // values and overflows (UB, found by fuzz_motor_state); in practice it wraps,
 // so a driver clock going from INT64_MAX to INT64_MIN + 1 reads as +2 us and
-// the sample is taken as OK. Re-enable after computing dt in double:
-// 1e-6 * (static_cast<double>(utime) - static_cast<double>(last_utime_)).
-TEST(Odometry, DISABLED_ClockWrappingAtTheInt64LimitsIsBadTime)
+// the sample is taken as OK.
+TEST(Odometry, ClockWrappingAtTheInt64LimitsIsBadTime)
 {
   bridge::Odometry odom(drive());
   odom.update(0, 0, std::numeric_limits<int64_t>::max());
