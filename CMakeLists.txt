@@ -41,6 +41,12 @@ add_message_files(FILES
   SensorFrame.msg PirState.msg ZoneState.msg HumanZones.msg NavigationStatus.msg GroundTruth.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES hfr_common hfr_evidence hfr_control hfr_bridge hfr_config hfr_sim hfr_pipeline hfr_nodelets
+  CATKIN_DEPENDS ${HFR_CATKIN_COMPONENTS} message_runtime
+  DEPENDS EIGEN3)
+
 ################################################################################
 # LCM wire contract: C++ headers and a Java jar generated from lcm_types/*.lcm
 set(HFR_LCM_PACKAGE hfr_lcm)
@@ -83,13 +89,6 @@ target_link_libraries(hfr_lcm_types INTERFACE PkgConfig::LCM)
 # into our code, where SYSTEM no longer shields it.
 target_compile_options(hfr_lcm_types INTERFACE -Wno-maybe-uninitialized)
 add_dependencies(hfr_lcm_types hfr_lcm_cpp)
-
-################################################################################
-catkin_package(
-  INCLUDE_DIRS include
-  LIBRARIES hfr_common hfr_config hfr_nodelets
-  CATKIN_DEPENDS ${HFR_CATKIN_COMPONENTS} message_runtime
-  DEPENDS EIGEN3)
 
 ################################################################################
 # ROS-free core modules: one library per folder, sources globbed so that new

@@ -40,6 +40,7 @@
   <depend>lcm</depend>
   <depend>libopencv-dev</depend>
 
+  <test_depend>roslaunch</test_depend>
   <exec_depend>roslaunch</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

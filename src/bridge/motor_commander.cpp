@@ -118,12 +118,12 @@ uint32_t MotorCommander::stopReasons(double now_s)
   return r;
 }
 
-MotorCommand MotorCommander::next(double now_s, int64_t utime)
+MotorCommand MotorCommander::next(double now_s, int64_t utime, bool answers_frame)
 {
   MotorCommand c;
   c.utime = utime;
   c.seq = ++seq_;
-  c.sensor_seq = last_sensor_seq_;
+  c.sensor_seq = answers_frame ? last_sensor_seq_ : -1;
   c.timeout_ms = params_.driver_timeout_ms;
   WheelSpeeds target;  // zero unless driving is allowed
   const bool stop = stopReasons(now_s) != 0;

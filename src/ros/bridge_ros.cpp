@@ -169,7 +169,13 @@ void BridgeRos::onMotorState(const uint8_t* data, size_t size)
   }
   state_rate_->tick();
   odom_pub_.publish(boost::shared_ptr<const nav_msgs::Odometry>(odom));
-  tf_.sendTransform(tf);
+  // tf2 rejects a second transform with the same stamp (a driver whose clock
+  // has not started yet, or two states within a clock tick).
+  if (tf.header.stamp != last_tf_stamp_)
+  {
+    tf_.sendTransform(tf);
+    last_tf_stamp_ = tf.header.stamp;
+  }
 }
 
 void BridgeRos::onMcuHeartbeat(const uint8_t* data, size_t size)
@@ -195,12 +201,13 @@ void BridgeRos::onCmdVel(const geometry_msgs::TwistConstPtr& msg)
     last_problem_ = "cmd_vel with NaN or inf refused";
     ROS_ERROR_STREAM_THROTTLE(1.0, "cmd_vel with NaN or inf refused: motors stopped");
   }
-  sendCommand(now_s);
+  sendCommand(now_s, true);
 }
 
-void BridgeRos::sendCommand(double now_s)
+void BridgeRos::sendCommand(double now_s, bool answers_frame)
 {
-  const MotorCommand c = commander_->next(now_s, static_cast<int64_t>(ros::WallTime::now().toNSec() / 1000));
+  const MotorCommand c =
+      commander_->next(now_s, static_cast<int64_t>(ros::WallTime::now().toNSec() / 1000), answers_frame);
   if (!c.enable) last_stop_reasons_ = commander_->stopReasons(now_s);
   link_->publish(channel::MOTOR_COMMAND, bridge::encode(c));
   ++commands_sent_;
@@ -217,7 +224,7 @@ void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
       if (reasons != last_stop_reasons_)
         ROS_WARN_STREAM("motors stopped: " << bridge::describeStopReasons(reasons));
       last_stop_reasons_ = reasons;
-      sendCommand(now_s);  // keep the driver at zero explicitly
+      sendCommand(now_s, false);  // keep the driver at zero explicitly; answers no frame
     }
     else
     {

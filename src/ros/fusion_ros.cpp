@@ -66,6 +66,13 @@ void FusionRos::onFrame(const human_friendly_robot::SensorFrameConstPtr& msg)
 void FusionRos::onStaleCheck(const ros::WallTimerEvent&)
 {
   if ((ros::WallTime::now() - last_frame_wall_).toSec() <= stale_timeout_s_) return;
+  // Before the first frame there is nothing to retract (the bridge holds the
+  // motors); afterwards, tell the controller that nothing is known any more.
+  if (frames_ == 0)
+  {
+    updater_.update();
+    return;
+  }
   if (!stale_) ++stale_events_;
   stale_ = true;
   // Tell the controller that nothing around the robot is known any more.

@@ -183,11 +183,6 @@ bool SimRos::waitForStack()
     while (ros::ok() && wallNow() < deadline)
     {
       publishClock();
-      // The driver speaks from the start so that odometry exists before frame 0.
-      MotorState s = MotorState{};
-      s.utime = sim_->timeUs();
-      s.last_command_seq = -1;
-      link_->publish(channel::MOTOR_STATE, bridge::encode(s));
       if (phase == 1)
       {
         geometry_msgs::PoseStamped goal;

@@ -71,8 +71,10 @@ void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
     {
       geometry_msgs::PoseStamped in = *msg;
       in.header.stamp = ros::Time(0);  // latest transform: goals are static in the world
-      const geometry_msgs::PoseStamped goal =
-          tf_buffer_.transform(in, robot_.odom_frame, ros::Duration(0.5));
+      // No timeout: under sim time a wait would block this callback until
+      // /clock moves, and the clock may wait for us. A goal that arrives
+      // before its transform is refused; send it again.
+      const geometry_msgs::PoseStamped goal = tf_buffer_.transform(in, robot_.odom_frame);
       goal_odom_ = Vec2(goal.pose.position.x, goal.pose.position.y);
       ROS_INFO_STREAM("vpf: new goal (" << goal.pose.position.x << ", " << goal.pose.position.y << ") in "
                                         << robot_.odom_frame);
@@ -140,7 +142,12 @@ void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
   out.reason = control::StopReason::STALE_INPUT;
   char text[96];
   std::snprintf(text, sizeof(text), "no human_zones for %.2f s", age_s);
-  publish(out, text);
+  // Before the first zones the bridge's own watchdog holds the motors: only
+  // report. Afterwards a zero command makes the stop explicit.
+  if (steps_ == 0)
+    publishStatus(out, text);
+  else
+    publish(out, text);
 }
 
 void VpfRos::publish(const control::VpfOutput& out, const std::string& message)
@@ -175,7 +182,7 @@ void VpfRos::publishStatus(const control::VpfOutput& out, const std::string& mes
   if (out.status == control::NavStatus::STOPPED) text += std::string(" (") + control::toString(out.reason) + ")";
   if (!message.empty()) text += ": " + message;
   status->message = text;
-  if (goal_odom_)
+  if (goal_odom_ && goal_odom_->allFinite())  // a refused goal is not shown
   {
     status->goal.header.frame_id = robot_.odom_frame;
     status->goal.pose.position.x = goal_odom_->x();

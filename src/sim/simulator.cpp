@@ -77,10 +77,21 @@ void Simulator::applyCommand(const MotorCommand& command)
   robot_.applyCommand(command, time_us_);
 }
 
-const StepOutput& Simulator::step(double dt_s)
+void Simulator::beginOutput()
 {
   out_.sensor_frames.clear();
   out_.motor_states.clear();
+  // The driver reports once at power-up (t = 0), before any motion.
+  if (!initial_state_sent_)
+  {
+    out_.motor_states.push_back(robot_.motorState(time_us_));
+    initial_state_sent_ = true;
+  }
+}
+
+const StepOutput& Simulator::step(double dt_s)
+{
+  beginOutput();
   if (!(dt_s > 0.0)) return out_;
   target_us_ = std::max(target_us_, time_us_) + std::llround(dt_s * 1e6);
   while (time_us_ + params_.tick_us <= target_us_) tick();
@@ -89,8 +100,7 @@ const StepOutput& Simulator::step(double dt_s)
 
 const StepOutput& Simulator::runToNextSensorFrame()
 {
-  out_.sensor_frames.clear();
-  out_.motor_states.clear();
+  beginOutput();
   // Until the next frame time, even when a sensor dropout sends no frame.
   frame_tick_ = false;
   while (!frame_tick_) tick();

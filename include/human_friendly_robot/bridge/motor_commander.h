@@ -52,7 +52,10 @@ public:
   /// MCU time between the frame this command answers and the frame the
   /// previous command answered (at most two frame periods): a second command
   /// for the same frame repeats the previous wheel speeds. Advances seq.
-  MotorCommand next(double now_s, int64_t utime);
+  /// @p answers_frame: true for a command made from a cmd_vel (it answers the
+  /// last sensor frame: sensor_seq = its seq); false for a watchdog's own
+  /// stop, which answers no frame (sensor_seq = -1).
+  MotorCommand next(double now_s, int64_t utime, bool answers_frame = true);
 
   /// StopReason bits at @p now_s (also counts watchdog trips).
   uint32_t stopReasons(double now_s);

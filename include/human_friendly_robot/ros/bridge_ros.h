@@ -46,7 +46,7 @@ private:
   void onMcuHeartbeat(const uint8_t* data, size_t size);
   void onCmdVel(const geometry_msgs::TwistConstPtr& msg);
   void onTimer(const ros::SteadyTimerEvent& event);
-  void sendCommand(double now_s);
+  void sendCommand(double now_s, bool answers_frame);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   static double steadyNow();
   static ros::Time peerStamp(int64_t utime);
@@ -71,6 +71,7 @@ private:
   uint64_t motor_states_ = 0;
   std::string last_problem_;
   uint32_t last_stop_reasons_ = 0;
+  ros::Time last_tf_stamp_;
 
   ros::Publisher frame_pub_;
   ros::Publisher pir_pub_;

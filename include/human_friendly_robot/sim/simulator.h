@@ -98,6 +98,7 @@ public:
 
 private:
   void tick();
+  void beginOutput();
   void updateMetrics(double dt_s, const Vec2& before_m);
   void makeSensorFrame();
   void recordTrajectory();
@@ -114,6 +115,7 @@ private:
   int64_t frame_count_ = 0;
   int sonar_every_ = 1;  // sensor frames per sonar firing
   bool frame_tick_ = false;  // a sensor period ended in the last tick (frame sent or dropped)
+  bool initial_state_sent_ = false;
   RobotMotion motion_;
   RunMetrics metrics_;
   std::vector<char> human_contact_;

@@ -75,8 +75,9 @@ TEST(Simulator, FramesAndMotorStatesComeOnTheirPeriods)
   EXPECT_EQ(a.sensor_frames[0].seq, 0);
   EXPECT_EQ(a.sensor_frames[0].sonar_range_m.size(), 8u);
   EXPECT_EQ(a.sensor_frames[0].pir_triggered.size(), 4u);
-  ASSERT_EQ(a.motor_states.size(), 2u);  // 20 and 40 ms
-  EXPECT_EQ(a.motor_states[1].utime, 40000);
+  ASSERT_EQ(a.motor_states.size(), 3u);  // power-up at 0 ms, then 20 and 40 ms
+  EXPECT_EQ(a.motor_states[0].utime, 0);
+  EXPECT_EQ(a.motor_states[2].utime, 40000);
   const StepOutput& b = sim.step(0.1);
   ASSERT_EQ(b.sensor_frames.size(), 2u);
   EXPECT_EQ(b.sensor_frames[1].seq, 2);
