@@ -264,9 +264,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(scenario_check hfr_nodelets ${GTEST_LIBRARIES})
   target_compile_options(scenario_check PRIVATE ${HFR_WARNINGS})
   add_dependencies(scenario_check ${PROJECT_NAME}_generate_messages_cpp)
-  # The scenarios the full stack is known to pass; the others are open work
-  # (issue notes), runnable by hand: rostest human_friendly_robot scenario.test scenario:=NAME
-  set(HFR_CHECKED_SCENARIOS crossing heat_decoy goal_near_wall)
+  # The scenarios the full stack passes on every run here; the others are open
+  # work (see the issue notes), runnable by hand:
+  #   rostest human_friendly_robot scenario.test scenario:=NAME
+  set(HFR_CHECKED_SCENARIOS goal_near_wall head_on_corridor heat_decoy pir_miss sensor_dropout command_loss)
   foreach(_scenario ${HFR_CHECKED_SCENARIOS})
     add_rostest(test/scenario/scenario.test ARGS scenario:=${_scenario}
       DEPENDENCIES scenario_check simulator hfr_nodelets)

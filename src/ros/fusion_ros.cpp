@@ -36,14 +36,16 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater
   updater_.setHardwareID("fusion");
   updater_.add("fusion", this, &FusionRos::diagnose);
   last_frame_wall_ = ros::WallTime::now();
-  // Wall clock on purpose: staleness of the sensors must be detected also
-  // when sim time stops advancing.
+  last_frame_stamp_ = ros::Time::now();
+  // The timer is on the wall clock so that it keeps checking when sim time
+  // stops; the age itself is measured in sim time under /use_sim_time.
   stale_timer_ = nh_.createWallTimer(ros::WallDuration(stale_timeout_s_ / 3.0), &FusionRos::onStaleCheck, this);
 }
 
 void FusionRos::onFrame(const human_friendly_robot::SensorFrameConstPtr& msg)
 {
   last_frame_wall_ = ros::WallTime::now();
+  last_frame_stamp_ = ros::Time::now();
   stale_ = false;
   ++frames_;
   if (!msg->valid)
@@ -65,7 +67,12 @@ void FusionRos::onFrame(const human_friendly_robot::SensorFrameConstPtr& msg)
 
 void FusionRos::onStaleCheck(const ros::WallTimerEvent&)
 {
-  if ((ros::WallTime::now() - last_frame_wall_).toSec() <= stale_timeout_s_) return;
+  // Under sim time, staleness is measured in sim time: a simulator that pauses
+  // (lockstep) pauses its sensors too. Otherwise on the wall clock, so that
+  // staleness is seen even if ROS time stops.
+  const double age_s = ros::Time::isSimTime() ? (ros::Time::now() - last_frame_stamp_).toSec()
+                                              : (ros::WallTime::now() - last_frame_wall_).toSec();
+  if (age_s <= stale_timeout_s_) return;
   // Before the first frame there is nothing to retract (the bridge holds the
   // motors); afterwards, tell the controller that nothing is known any more.
   if (frames_ == 0)

@@ -55,6 +55,7 @@ VpfRos::VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   updater_.setHardwareID("vpf");
   updater_.add("vpf controller", this, &VpfRos::diagnose);
   last_zones_ = ros::SteadyTime::now();
+  last_zones_stamp_ = ros::Time::now();
   stale_timer_ = nh_.createSteadyTimer(ros::WallDuration(params.max_input_age_s / 2.0), &VpfRos::onStaleCheck, this);
 }
 
@@ -120,6 +121,7 @@ void VpfRos::onOdom(const nav_msgs::OdometryConstPtr& msg)
 void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
 {
   last_zones_ = ros::SteadyTime::now();
+  last_zones_stamp_ = ros::Time::now();
   stale_reported_ = false;
   control::RobotState state = state_;
   if (!has_odom_) state.stamp_s = -1e9;  // no odometry yet: the core reports stale input
@@ -133,7 +135,10 @@ void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
 
 void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
 {
-  const double age_s = (ros::SteadyTime::now() - last_zones_).toSec();
+  // Sim time under /use_sim_time (a pausing simulator pauses the zones too),
+  // else the steady clock.
+  const double age_s = ros::Time::isSimTime() ? (ros::Time::now() - last_zones_stamp_).toSec()
+                                              : (ros::SteadyTime::now() - last_zones_).toSec();
   if (age_s <= controller_->params().max_input_age_s) return;
   if (!stale_reported_) ++stale_stops_;
   stale_reported_ = true;

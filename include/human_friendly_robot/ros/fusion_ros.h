@@ -7,7 +7,8 @@
 /// `diagnostics` (via diagnostic_updater).
 /// Private parameters: `robot` (config/robot.yaml), `fusion` (config/fusion.yaml),
 /// `stale_timeout_s` (no frame for this long -> every zone UNKNOWN, untrusted,
-/// diagnostics ERROR; default 3 frame periods), `frame_period_s` (expected
+/// diagnostics ERROR; default 3 frame periods; measured in sim time under
+/// /use_sim_time, else on the wall clock), `frame_period_s` (expected
 /// period, default the paper's 0.05 s).
 #pragma once
 
@@ -52,6 +53,7 @@ private:
 
   // Counters for diagnostics (callbacks of one nodelet run one at a time).
   ros::WallTime last_frame_wall_;
+  ros::Time last_frame_stamp_;
   bool stale_ = true;
   uint32_t last_seq_ = 0;
   uint64_t frames_ = 0;

@@ -57,6 +57,7 @@ private:
   control::RobotState state_;
   bool has_odom_ = false;
   ros::SteadyTime last_zones_;
+  ros::Time last_zones_stamp_;
   bool stale_reported_ = false;
   control::VpfOutput last_;
   uint64_t steps_ = 0;
