@@ -4,6 +4,7 @@
 //
 // HFR_FUZZ_WRITE_SEEDS=<dir> makes the binary write its seed corpus (encode()
 // of valid and edge-case messages) into <dir> and exit.
+#include "fuzz_support.h"
 #include "human_friendly_robot/bridge/codec.h"
 
 #include <cstdint>
@@ -13,22 +14,12 @@
 #include <string>
 #include <vector>
 
-#define FUZZ_CHECK(cond)                                                                  \
-  do                                                                                      \
-  {                                                                                       \
-    if (!(cond))                                                                          \
-    {                                                                                     \
-      std::fprintf(stderr, "FUZZ_CHECK failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                       \
-    }                                                                                     \
-  } while (0)
-
 namespace {
 
 using hfr::Heartbeat;
 namespace bridge = hfr::bridge;
 
-void writeSeeds(const std::string& dir)
+std::vector<Heartbeat> makeSeeds()
 {
   std::vector<Heartbeat> seeds;
   Heartbeat h;
@@ -48,32 +39,12 @@ void writeSeeds(const std::string& dir)
   seeds.push_back(h);
   h.name = std::string(300, 'x');
   seeds.push_back(h);
-  for (size_t i = 0; i < seeds.size(); ++i)
-  {
-    const std::vector<uint8_t> bytes = bridge::encode(seeds[i]);
-    const std::string path = dir + "/seed_" + std::to_string(i);
-    FILE* out = std::fopen(path.c_str(), "wb");
-    if (!out)
-    {
-      std::perror(path.c_str());
-      std::exit(1);
-    }
-    std::fwrite(bytes.data(), 1, bytes.size(), out);
-    std::fclose(out);
-  }
+  return seeds;
 }
 
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  if (const char* dir = std::getenv("HFR_FUZZ_WRITE_SEEDS"))
-  {
-    writeSeeds(dir);
-    std::exit(0);
-  }
-  return 0;
-}
+HFR_FUZZ_SEEDS(makeSeeds)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

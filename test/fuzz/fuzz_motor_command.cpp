@@ -5,6 +5,7 @@
 //
 // HFR_FUZZ_WRITE_SEEDS=<dir> makes the binary write its seed corpus (encode()
 // of valid and edge-case messages) into <dir> and exit.
+#include "fuzz_support.h"
 #include "human_friendly_robot/bridge/codec.h"
 #include "human_friendly_robot/bridge/diff_drive.h"
 #include "human_friendly_robot/common/robot_config.h"
@@ -18,16 +19,6 @@
 #include <string>
 #include <vector>
 
-#define FUZZ_CHECK(cond)                                                                  \
-  do                                                                                      \
-  {                                                                                       \
-    if (!(cond))                                                                          \
-    {                                                                                     \
-      std::fprintf(stderr, "FUZZ_CHECK failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                       \
-    }                                                                                     \
-  } while (0)
-
 namespace {
 
 using hfr::MotorCommand;
@@ -37,7 +28,7 @@ constexpr double SLACK = 1e-9;
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-void writeSeeds(const std::string& dir)
+std::vector<MotorCommand> makeSeeds()
 {
   std::vector<MotorCommand> seeds;
   MotorCommand c;
@@ -63,32 +54,12 @@ void writeSeeds(const std::string& dir)
   c.enable = true;
   c.timeout_ms = std::numeric_limits<int32_t>::max();
   seeds.push_back(c);
-  for (size_t i = 0; i < seeds.size(); ++i)
-  {
-    const std::vector<uint8_t> bytes = bridge::encode(seeds[i]);
-    const std::string path = dir + "/seed_" + std::to_string(i);
-    FILE* out = std::fopen(path.c_str(), "wb");
-    if (!out)
-    {
-      std::perror(path.c_str());
-      std::exit(1);
-    }
-    std::fwrite(bytes.data(), 1, bytes.size(), out);
-    std::fclose(out);
-  }
+  return seeds;
 }
 
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  if (const char* dir = std::getenv("HFR_FUZZ_WRITE_SEEDS"))
-  {
-    writeSeeds(dir);
-    std::exit(0);
-  }
-  return 0;
-}
+HFR_FUZZ_SEEDS(makeSeeds)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

@@ -6,6 +6,7 @@
 // HFR_FUZZ_WRITE_SEEDS=<dir> makes the binary write its seed corpus (encode()
 // of valid and edge-case messages) into <dir> and exit.
 #include "human_friendly_robot/bridge/bridge_params.h"
+#include "fuzz_support.h"
 #include "human_friendly_robot/bridge/codec.h"
 #include "human_friendly_robot/bridge/motor_commander.h"
 #include "human_friendly_robot/bridge/odometry.h"
@@ -20,16 +21,6 @@
 #include <limits>
 #include <string>
 #include <vector>
-
-#define FUZZ_CHECK(cond)                                                                  \
-  do                                                                                      \
-  {                                                                                       \
-    if (!(cond))                                                                          \
-    {                                                                                     \
-      std::fprintf(stderr, "FUZZ_CHECK failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                       \
-    }                                                                                     \
-  } while (0)
 
 namespace {
 
@@ -54,7 +45,7 @@ int32_t addTicks(int32_t a, int32_t d)
   return static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(d));
 }
 
-void writeSeeds(const std::string& dir)
+std::vector<MotorState> makeSeeds()
 {
   std::vector<MotorState> seeds;
   MotorState s;
@@ -79,19 +70,7 @@ void writeSeeds(const std::string& dir)
   s.utime = REFERENCE_UTIME_US + 3'000'000;
   s.left_rad_s = std::numeric_limits<double>::quiet_NaN();
   seeds.push_back(s);
-  for (size_t i = 0; i < seeds.size(); ++i)
-  {
-    const std::vector<uint8_t> bytes = bridge::encode(seeds[i]);
-    const std::string path = dir + "/seed_" + std::to_string(i);
-    FILE* out = std::fopen(path.c_str(), "wb");
-    if (!out)
-    {
-      std::perror(path.c_str());
-      std::exit(1);
-    }
-    std::fwrite(bytes.data(), 1, bytes.size(), out);
-    std::fclose(out);
-  }
+  return seeds;
 }
 
 void checkOdometry(const bridge::Odometry& odom, bridge::OdomUpdate u, const hfr::Pose2& before)
@@ -114,15 +93,7 @@ void checkOdometry(const bridge::Odometry& odom, bridge::OdomUpdate u, const hfr
 
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  if (const char* dir = std::getenv("HFR_FUZZ_WRITE_SEEDS"))
-  {
-    writeSeeds(dir);
-    std::exit(0);
-  }
-  return 0;
-}
+HFR_FUZZ_SEEDS(makeSeeds)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {

@@ -4,6 +4,7 @@
 //
 // HFR_FUZZ_WRITE_SEEDS=<dir> makes the binary write its seed corpus (encode()
 // of valid and edge-case messages) into <dir> and exit.
+#include "fuzz_support.h"
 #include "human_friendly_robot/bridge/codec.h"
 #include "human_friendly_robot/bridge/frame_validator.h"
 #include "human_friendly_robot/common/robot_config.h"
@@ -16,16 +17,6 @@
 #include <limits>
 #include <string>
 #include <vector>
-
-#define FUZZ_CHECK(cond)                                                                  \
-  do                                                                                      \
-  {                                                                                       \
-    if (!(cond))                                                                          \
-    {                                                                                     \
-      std::fprintf(stderr, "FUZZ_CHECK failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                       \
-    }                                                                                     \
-  } while (0)
 
 namespace {
 
@@ -52,7 +43,7 @@ McuFrame cleanFrame(int32_t seq, int64_t utime)
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-void writeSeeds(const std::string& dir)
+std::vector<McuFrame> makeSeeds()
 {
   std::vector<McuFrame> seeds;
   seeds.push_back(cleanFrame(101, 5'050'000));
@@ -79,19 +70,7 @@ void writeSeeds(const std::string& dir)
   seeds.push_back(f);
   McuFrame empty;
   seeds.push_back(empty);
-  for (size_t i = 0; i < seeds.size(); ++i)
-  {
-    const std::vector<uint8_t> bytes = bridge::encode(seeds[i]);
-    const std::string path = dir + "/seed_" + std::to_string(i);
-    FILE* out = std::fopen(path.c_str(), "wb");
-    if (!out)
-    {
-      std::perror(path.c_str());
-      std::exit(1);
-    }
-    std::fwrite(bytes.data(), 1, bytes.size(), out);
-    std::fclose(out);
-  }
+  return seeds;
 }
 
 void checkVerdict(const McuFrame& f, const bridge::FrameCheck& c, const bridge::ValidatorParams& params)
@@ -123,15 +102,7 @@ void checkVerdict(const McuFrame& f, const bridge::FrameCheck& c, const bridge::
 
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  if (const char* dir = std::getenv("HFR_FUZZ_WRITE_SEEDS"))
-  {
-    writeSeeds(dir);
-    std::exit(0);
-  }
-  return 0;
-}
+HFR_FUZZ_SEEDS(makeSeeds)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
