@@ -2,6 +2,8 @@
 // tolerance, refusals, governor, stuck escape and GNRON.
 #include "human_friendly_robot/control/vpf_controller.h"
 
+#include "control_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +14,9 @@
 using hfr::PI;
 using hfr::Vec2;
 using namespace hfr::control;
+using hfr::control::test::at;
+using hfr::control::test::eightZones;
+using hfr::control::test::put;
 
 namespace {
 
@@ -19,48 +24,6 @@ constexpr double EQ_TOL = 1e-9;    // closed-form values
 constexpr double CMD_TOL = 1e-9;   // limits are applied exactly
 constexpr double DT_S = 0.05;      // the fusion period
 constexpr double INF = std::numeric_limits<double>::infinity();
-
-// Eight 45-degree zones, zone 0 straight ahead, counter-clockwise, all FREE.
-hfr::Perception eightZones(double stamp_s)
-{
-  hfr::Perception p;
-  p.stamp_s = stamp_s;
-  p.trusted = true;
-  for (int i = 0; i < 8; ++i)
-  {
-    hfr::ZoneReport z;
-    const double c = hfr::wrapAngle(i * PI / 4.0);
-    z.bearing_min_rad = c - PI / 8.0;
-    z.bearing_max_rad = c + PI / 8.0;
-    z.range_min_m = 0.2;
-    z.range_max_m = 3.0;
-    z.bearing_rad = c;
-    z.decision = hfr::ZoneClass::FREE;
-    p.zones.push_back(z);
-  }
-  return p;
-}
-
-// Puts a detection at range_m from the base_link origin into the zone that covers bearing_rad.
-void put(hfr::Perception& p, hfr::ZoneClass decision, double range_m, double bearing_rad)
-{
-  const int i = static_cast<int>(std::lround(hfr::wrapAngle(bearing_rad) / (PI / 4.0)) + 8) % 8;
-  p.zones[static_cast<size_t>(i)].decision = decision;
-  p.zones[static_cast<size_t>(i)].range_m = range_m;
-  p.zones[static_cast<size_t>(i)].bearing_rad = bearing_rad;
-}
-
-RobotState at(double x, double y, double yaw, double stamp_s, double v = 0.0, double omega = 0.0)
-{
-  RobotState s;
-  s.stamp_s = stamp_s;
-  s.pose.x_m = x;
-  s.pose.y_m = y;
-  s.pose.yaw_rad = yaw;
-  s.v_m_s = v;
-  s.omega_rad_s = omega;
-  return s;
-}
 
 const hfr::RobotConfig& robot()
 {

@@ -1,0 +1,56 @@
+/// @file control_fixtures.h
+/// Synthetic inputs shared by the controller tests: eight 45-degree zones
+/// (zone 0 straight ahead, counter-clockwise, all FREE), a detection put into
+/// one of them, a robot state.
+#pragma once
+
+#include "human_friendly_robot/common/geometry.h"
+#include "human_friendly_robot/common/perception.h"
+#include "human_friendly_robot/control/vpf_controller.h"
+
+#include <cmath>
+
+namespace hfr::control::test {
+
+inline Perception eightZones(double stamp_s)
+{
+  Perception p;
+  p.stamp_s = stamp_s;
+  p.trusted = true;
+  for (int i = 0; i < 8; ++i)
+  {
+    ZoneReport z;
+    const double c = wrapAngle(i * PI / 4.0);
+    z.bearing_min_rad = c - PI / 8.0;
+    z.bearing_max_rad = c + PI / 8.0;
+    z.range_min_m = 0.2;
+    z.range_max_m = 3.0;
+    z.bearing_rad = c;
+    z.decision = ZoneClass::FREE;
+    p.zones.push_back(z);
+  }
+  return p;
+}
+
+/// Puts a detection at @p range_m from the base_link origin into the zone that covers @p bearing_rad.
+inline void put(Perception& p, ZoneClass decision, double range_m, double bearing_rad)
+{
+  const int i = static_cast<int>(std::lround(wrapAngle(bearing_rad) / (PI / 4.0)) + 8) % 8;
+  p.zones[static_cast<size_t>(i)].decision = decision;
+  p.zones[static_cast<size_t>(i)].range_m = range_m;
+  p.zones[static_cast<size_t>(i)].bearing_rad = bearing_rad;
+}
+
+inline RobotState at(double x, double y, double yaw, double stamp_s, double v = 0.0, double omega = 0.0)
+{
+  RobotState s;
+  s.stamp_s = stamp_s;
+  s.pose.x_m = x;
+  s.pose.y_m = y;
+  s.pose.yaw_rad = yaw;
+  s.v_m_s = v;
+  s.omega_rad_s = omega;
+  return s;
+}
+
+}  // namespace hfr::control::test
