@@ -267,7 +267,8 @@ if(CATKIN_ENABLE_TESTING)
   # The scenarios the full stack passes on every run here; the others are open
   # work (see the issue notes), runnable by hand:
   #   rostest human_friendly_robot scenario.test scenario:=NAME
-  set(HFR_CHECKED_SCENARIOS goal_near_wall head_on_corridor heat_decoy pir_miss sensor_dropout command_loss)
+  set(HFR_CHECKED_SCENARIOS crossing goal_near_wall head_on_corridor heat_decoy pir_miss sensor_dropout
+    command_loss u_trap)
   foreach(_scenario ${HFR_CHECKED_SCENARIOS})
     add_rostest(test/scenario/scenario.test ARGS scenario:=${_scenario}
       DEPENDENCIES scenario_check simulator hfr_nodelets)
