@@ -12,3 +12,7 @@ fusion:
   decision:
     human_threshold: 0.6          # the paper's "setting value" on BetP(human)
     conflict_threshold: 0.3       # PIR vs free sonar (a heat source): UNKNOWN, never HUMAN
+  motion:
+    # Opt-in: a triggered PIR's evidence goes to the echoes that moved into
+    # space seen free before (evidence::MotionCueParams has the measurements).
+    enabled: false

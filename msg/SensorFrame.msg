@@ -10,6 +10,8 @@ uint32 mcu_status         # MCU bit flags (lcm_types/sensor_frame_t.lcm)
 bool[] pir_valid          # per PIR: false during PIR warm-up or a PIR fault; empty = all valid
 bool valid                # false: the bridge rejected the frame (fusion must not trust it)
 string invalid_reason     # why, when valid is false
+bool odom_valid           # false: the bridge has no odometry yet (odom_pose is meaningless)
+geometry_msgs/Pose2D odom_pose  # base_link in odom (REP 105) when the frame arrived, from the bridge's odometry
 
 uint8 STATUS_OK=0
 uint8 STATUS_NO_ECHO=1

@@ -63,7 +63,19 @@ void read(YamlReader& r, FusionParams& p)
   q.get("silent_not_human_mass", p.pir.silent_not_human_mass);
   q.get("reliability", p.pir.reliability);
   q.get("attribute_to_echo_zones", p.pir.attribute_to_echo_zones);
+  q.get("share_among_echo_zones", p.pir.share_among_echo_zones);
   q.finish();
+
+  YamlReader m = r.child("motion");
+  m.get("enabled", p.motion.enabled);
+  m.get("history_s", p.motion.history_s);
+  m.get("max_history_frames", p.motion.max_history_frames);
+  m.get("free_margin_m", p.motion.free_margin_m);
+  m.get("arc_samples", p.motion.arc_samples);
+  m.get("min_free_cones", p.motion.min_free_cones);
+  m.get("hold_s", p.motion.hold_s);
+  m.get("hold_range_tolerance_m", p.motion.hold_range_tolerance_m);
+  m.finish();
 
   YamlReader d = r.child("decision");
   d.get("human_threshold", p.decision.human_threshold);

@@ -91,7 +91,7 @@ std::vector<std::string> FrameDiagnostics::describe() const
 }
 
 FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
-  : params_(std::move(params)), robot_(std::move(robot))
+  : params_(std::move(params)), robot_(std::move(robot)), motion_(params_.motion, robot_.sonars)
 {
   const std::vector<std::string> p = problems(params_, robot_);
   if (!p.empty())
@@ -106,6 +106,8 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   pir_ok_.resize(robot_.pirs.size());
   zone_has_echo_.resize(params_.zones.size());
   pir_explained_.resize(robot_.pirs.size());
+  zone_moving_.resize(params_.zones.size());
+  pir_sees_moving_.resize(robot_.pirs.size());
   sources_.reserve(robot_.sonars.size() + robot_.pirs.size());
 }
 
@@ -128,6 +130,7 @@ std::vector<std::string> FusionCycle::problems(const FusionParams& params, const
 void FusionCycle::reset()
 {
   for (ZoneMemory& m : memory_) m = ZoneMemory{};
+  motion_.clear();
   has_last_stamp_ = false;
   last_stamp_s_ = 0.0;
 }
@@ -165,6 +168,37 @@ void FusionCycle::rejectFrame(FusionOutput& out) const
   }
   out.diagnostics.untrusted_zones = static_cast<int>(params_.zones.size());
   out.perception.trusted = false;
+}
+
+void FusionCycle::updateMoved(std::size_t zone, double stamp_s, double range_m)
+{
+  ZoneMemory& mem = memory_[zone];
+  const MotionCueParams& m = params_.motion;
+  if (zone_moving_[zone])
+  {
+    mem.moved = true;
+    mem.moved_range_m = range_m;
+    mem.moved_s = stamp_s;
+    return;
+  }
+  if (!mem.moved) return;
+  if (std::isfinite(range_m) && std::fabs(range_m - mem.moved_range_m) <= m.hold_range_tolerance_m &&
+      stamp_s - mem.moved_s <= m.hold_s && stamp_s >= mem.moved_s)
+  {
+    zone_moving_[zone] = 1;
+    mem.moved_range_m = range_m;  // follow the person
+  }
+  else
+  {
+    mem.moved = false;
+  }
+}
+
+bool FusionCycle::triggeredPirSees(std::size_t zone, const SensorFrame& frame) const
+{
+  for (const PirFootprint& f : zone_sensors_[zone].pirs)
+    if (pir_ok_[f.pir] && frame.pir_triggered[f.pir]) return true;
+  return false;
 }
 
 ZoneClass FusionCycle::decide(const ZoneEvidence& z) const
@@ -241,12 +275,14 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     readings_[i] = classifySonar(frame.sonar_range_m[i], flag_ok, robot_.sonars[i]);
     if (readings_[i].kind == SonarReadingKind::FAULT) diag.sonar_fault_mask |= 1u << i;
   }
+  motion_.update(frame.stamp_s, frame.odom_valid, frame.odom_pose, readings_);
   // Step 2: read the PIRs.
   for (std::size_t j = 0; j < n_pirs; ++j)
   {
     pir_ok_[j] = frame.pir_valid.empty() || frame.pir_valid[j] != 0;
     if (!pir_ok_[j]) diag.pir_fault_mask |= 1u << j;
     pir_explained_[j] = 0;
+    pir_sees_moving_[j] = 0;
   }
 
   // Nearest echo per zone, and which triggered PIRs an echo can explain.
@@ -256,6 +292,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     r = ZoneReport{};
     copyGeometry(params_.zones[z], r);
     zone_has_echo_[z] = 0;
+    zone_moving_[z] = 0;
     for (const SonarFootprint& f : zone_sensors_[z].sonars)
     {
       const SonarReading& s = readings_[f.sonar];
@@ -263,14 +300,21 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       const Vec2 p = echoPoint(robot_.sonars[f.sonar], s.range_m);
       const double range = p.norm();
       zone_has_echo_[z] = 1;
+      if (!zone_moving_[z] && triggeredPirSees(z, frame) && motion_.moving(static_cast<std::size_t>(f.sonar)))
+        zone_moving_[z] = 1;
       if (range < r.range_m)
       {
         r.range_m = range;
         r.bearing_rad = std::atan2(p.y(), p.x());
       }
     }
+    updateMoved(z, frame.stamp_s, r.range_m);
     if (zone_has_echo_[z])
-      for (const PirFootprint& f : zone_sensors_[z].pirs) pir_explained_[f.pir] = 1;
+      for (const PirFootprint& f : zone_sensors_[z].pirs)
+      {
+        ++pir_explained_[f.pir];
+        if (zone_moving_[z]) pir_sees_moving_[f.pir] = 1;
+      }
   }
 
   for (std::size_t z = 0; z < n_zones; ++z)
@@ -301,6 +345,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       else mem.hold = false;
     }
     ze.stationary_hold = hold;
+    ze.moving_echo = zone_moving_[z] != 0;
 
     for (const PirFootprint& f : zone_sensors_[z].pirs)
     {
@@ -308,9 +353,17 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       ++ze.pir_sources;
       if (frame.pir_triggered[f.pir])
       {
-        // The warm body is in a zone of this PIR's view that reflects sound.
-        if (params_.pir.attribute_to_echo_zones && pir_explained_[f.pir] && !zone_has_echo_[z]) continue;
-        sources_.push_back(pirMass(true, f.coverage, params_.pir));
+        // The warm body is in a zone of this PIR's view that reflects sound,
+        // and if one of those echoes moved, in a zone whose echo moved.
+        if (params_.pir.attribute_to_echo_zones && pir_explained_[f.pir] &&
+            (!zone_has_echo_[z] || (pir_sees_moving_[f.pir] && !zone_moving_[z])))
+          continue;
+        // Without a moving echo the warm body is in one of the PIR's echo zones,
+        // not in each: the evidence is shared among them.
+        const double share = (params_.pir.attribute_to_echo_zones && params_.pir.share_among_echo_zones &&
+                              pir_explained_[f.pir] > 1 && !pir_sees_moving_[f.pir])
+                                 ? 1.0 / pir_explained_[f.pir] : 1.0;
+        sources_.push_back(pirMass(true, f.coverage * share, params_.pir));
       }
       else if (!hold)
       {

@@ -57,6 +57,7 @@ std::vector<std::string> FusionParams::validate() const
 
   append(e, sonar.validate("sonar."));
   append(e, pir.validate("pir."));
+  append(e, motion.validate("motion."));
 
   checkUnit(decision.human_threshold, "decision.human_threshold", e);
   checkUnit(decision.conflict_threshold, "decision.conflict_threshold", e);

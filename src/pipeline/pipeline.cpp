@@ -52,6 +52,8 @@ std::optional<MotorCommand> Pipeline::onSensorFrame(const McuFrame& frame)
   if (check_.usable) commander_.sensorFrame(frame.seq, t, t);
   // Same order as the ROS path: bridge -> fusion -> controller -> bridge.
   bridge::toFusionInput(frame, check_, t, fusion_in_);
+  fusion_in_.odom_valid = has_state_;  // the motion cue needs a pose: any encoder sample gives one
+  fusion_in_.odom_pose = odometry_.pose();
   fusion_.fuse(fusion_in_, fusion_out_);
   control_out_ = apf_ ? apf_->step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s)
                       : controller_.step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s);

@@ -96,8 +96,12 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
   std::string error;
   ros::Time stamp = ros::Time::now();
   bridge::FrameCheck check;
+  bool odom_valid = false;
+  Pose2 odom_pose;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    odom_valid = motor_states_ > 0;  // any encoder sample gives a pose
+    odom_pose = odometry_->pose();
     if (!bridge::decode(data, size, frame, error))
     {
       ++decode_errors_;
@@ -120,6 +124,8 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
   header.frame_id = robot_.base_frame;
   evidence::SensorFrame fusion_input;
   bridge::toFusionInput(frame, check, stamp.toSec(), fusion_input);
+  fusion_input.odom_valid = odom_valid;
+  fusion_input.odom_pose = odom_pose;
   auto frame_msg = boost::make_shared<human_friendly_robot::SensorFrame>();
   toMsg(fusion_input, check, frame.mcu_status, header, *frame_msg);
   frame_pub_.publish(boost::shared_ptr<const human_friendly_robot::SensorFrame>(frame_msg));

@@ -58,6 +58,8 @@ void fromMsg(const FrameMsg& msg, evidence::SensorFrame& out)
   out.pir_valid.assign(msg.pir_triggered.size(), msg.valid ? 1 : 0);
   for (size_t j = 0; j < out.pir_valid.size(); ++j)
     if (j < msg.pir_valid.size() && !msg.pir_valid[j]) out.pir_valid[j] = 0;
+  out.odom_valid = msg.odom_valid;
+  out.odom_pose = Pose2{msg.odom_pose.x, msg.odom_pose.y, msg.odom_pose.theta};
 }
 
 void toMsg(const evidence::FusionOutput& fusion, const std_msgs::Header& header,
@@ -165,6 +167,10 @@ void toMsg(const evidence::SensorFrame& in, const bridge::FrameCheck& check, int
   }
   msg.pir_triggered.assign(in.pir_triggered.begin(), in.pir_triggered.end());
   msg.pir_valid.assign(in.pir_valid.begin(), in.pir_valid.end());
+  msg.odom_valid = in.odom_valid;
+  msg.odom_pose.x = in.odom_pose.x_m;
+  msg.odom_pose.y = in.odom_pose.y_m;
+  msg.odom_pose.theta = in.odom_pose.yaw_rad;
 }
 
 void toMsg(const SonarConfig& sonar, SonarStatus status, float range_m, bool usable, const ros::Time& stamp,

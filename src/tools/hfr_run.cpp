@@ -5,7 +5,12 @@
 //
 //   hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack]
 //           [--controller vpf|vpf_no_priority|apf] [--seeds N] [--results FILE]
-//           [--render FILE.avi|DIR] [--config DIR] [--quiet] [--summary-only]
+//           [--render FILE.avi|DIR] [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]
+//
+// --trace (in process) writes one CSV row per sensor frame: the ground truth
+// (robot pose, human positions), fusion's zone decisions (one letter per zone:
+// F free, O object, H human, U unknown; lower case = no echo in the zone), the
+// echoes that moved (m, see evidence::MotionCue), the nearest human and obstacle, and the command with the controller's case.
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -47,6 +52,7 @@ struct Options
   int seeds = 1;
   std::string results;
   std::string render;
+  std::string trace;
   std::string config_dir = "config";
   std::string controller = "vpf";
   bool quiet = false;
@@ -102,12 +108,57 @@ std::string countsJson(const hfr::sim::DetectionCounts& d)
   return buf;
 }
 
+char zoneLetter(const hfr::ZoneReport& z)
+{
+  const bool echo = std::isfinite(z.range_m);
+  switch (z.decision)
+  {
+    case hfr::ZoneClass::FREE: return echo ? 'F' : 'f';
+    case hfr::ZoneClass::OBJECT: return echo ? 'O' : 'o';
+    case hfr::ZoneClass::HUMAN: return echo ? 'H' : 'h';
+    default: return echo ? 'U' : 'u';
+  }
+}
+
+/// One --trace row: what the world was, what fusion saw and what the controller did.
+void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::sim::Simulator& sim,
+                   const hfr::pipeline::Pipeline& p)
+{
+  const hfr::Perception& per = p.fusion().perception;
+  const hfr::control::VpfOutput& c = p.control();
+  std::string zones, moving;
+  for (const hfr::ZoneReport& z : per.zones) zones += zoneLetter(z);
+  for (const hfr::evidence::ZoneEvidence& z : p.fusion().zones) moving += z.moving_echo ? 'm' : '.';
+  auto nearest = [](const hfr::Nearest& n) {
+    char buf[48];
+    if (n.valid) std::snprintf(buf, sizeof(buf), "%.3f,%.3f", n.range_m, n.bearing_rad);
+    else std::snprintf(buf, sizeof(buf), ",");
+    return std::string(buf);
+  };
+  char head[160];
+  const hfr::Pose2& pose = sim.robotPose();
+  std::snprintf(head, sizeof(head), "%s,%d,%.3f,%.3f,%.3f,%.4f,", sc.name.c_str(), sc.seed, sim.timeS(), pose.x_m,
+                pose.y_m, pose.yaw_rad);
+  char cmd[96];
+  std::snprintf(cmd, sizeof(cmd), "%.3f,%.3f,%s,%s", c.v_m_s, c.omega_rad_s, hfr::control::toString(c.vpf_case),
+                hfr::control::toString(c.status));
+  std::string humans;
+  for (const hfr::sim::HumanState& h : sim.world().humans())
+  {
+    char buf[48];
+    std::snprintf(buf, sizeof(buf), "%s%.3f %.3f", humans.empty() ? "" : " ", h.position_m.x(), h.position_m.y());
+    humans += buf;
+  }
+  out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle) << ',' << cmd
+      << ',' << humans << '\n';
+}
+
 int usage(const char* why)
 {
   std::fprintf(stderr,
                "%s\nusage: hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack] [--seeds N]\n"
                "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
-               "               [--config DIR] [--quiet] [--summary-only]\n",
+               "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]\n",
                why);
   return 2;
 }
@@ -208,6 +259,7 @@ int main(int argc, char** argv)
     else if (a == "--seeds") o.seeds = std::atoi(value().c_str());
     else if (a == "--results") o.results = value();
     else if (a == "--render") o.render = value();
+    else if (a == "--trace") o.trace = value();
     else if (a == "--config") o.config_dir = value();
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--summary-only") o.summary_only = o.quiet = true;
@@ -220,6 +272,7 @@ int main(int argc, char** argv)
   if (o.controller != "vpf" && o.controller != "vpf_no_priority" && o.controller != "apf")
     return usage("--controller must be vpf, vpf_no_priority or apf");
   if (o.mode == "stack" && o.controller != "vpf") return usage("--controller: the stack always runs the VPF");
+  if (o.mode == "stack" && !o.trace.empty()) return usage("--trace works in process only");
 
   std::vector<std::string> files;
   for (const auto& s : o.scenarios)
@@ -245,6 +298,18 @@ int main(int argc, char** argv)
   int passed = 0;
   const auto t0 = std::chrono::steady_clock::now();
   Totals tot;
+  std::unique_ptr<std::ofstream> trace;
+  if (!o.trace.empty())
+  {
+    trace = std::make_unique<std::ofstream>(o.trace);
+    if (!*trace)
+    {
+      std::fprintf(stderr, "cannot write --trace file %s\n", o.trace.c_str());
+      return 2;
+    }
+    *trace << "scenario,seed,t_s,x_m,y_m,yaw_rad,zones,moving,human_r_m,human_b_rad,obstacle_r_m,obstacle_b_rad,"
+              "v_m_s,omega_rad_s,case,status,humans_xy_m\n";
+  }
   if (!o.summary_only)
     std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",
                 "min_h_m", "near_s", "result");
@@ -257,18 +322,23 @@ int main(int argc, char** argv)
     if (o.mode == "inprocess")
     {
       std::unique_ptr<hfr::sim::Renderer> renderer;
-      hfr::pipeline::FrameObserver observer;
       if (!o.render.empty())
       {
         renderer = std::make_unique<hfr::sim::Renderer>(sc.world_size_m);
         const std::string video = isDir(o.render) ? o.render + "/" + sc.name + "_" + std::to_string(sc.seed) + ".avi"
                                                   : o.render;
         renderer->openVideo(video, 20.0);
-        observer = [&](const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline& p) {
-          renderer->render(sim, &p.fusion().perception);
-          renderer->writeVideoFrame();
-        };
       }
+      hfr::pipeline::FrameObserver observer;
+      if (renderer || trace)
+        observer = [&](const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline& p) {
+          if (renderer)
+          {
+            renderer->render(sim, &p.fusion().perception);
+            renderer->writeVideoFrame();
+          }
+          if (trace) writeTraceRow(*trace, sc, sim, p);
+        };
       hfr::pipeline::SingleSensorDetection single;
       hfr::sim::RunResult r = hfr::pipeline::runInProcess(sc, params, observer, &single);
       r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();

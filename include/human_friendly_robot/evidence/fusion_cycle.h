@@ -7,6 +7,7 @@
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/evidence/fusion_params.h"
 #include "human_friendly_robot/evidence/mass_function.h"
+#include "human_friendly_robot/evidence/motion_cue.h"
 #include "human_friendly_robot/evidence/sensor_frame.h"
 #include "human_friendly_robot/evidence/sensor_model.h"
 
@@ -31,6 +32,7 @@ struct ZoneEvidence
   bool trusted = false;          ///< false: a sensor type lost all its valid sensors here, or total conflict
   bool total_conflict = false;   ///< this frame's sensors contradicted each other completely (K = 1)
   bool stationary_hold = false;  ///< silent PIRs were ignored: a person who stopped is assumed still here
+  bool moving_echo = false;      ///< an echo in the zone lies where earlier beams saw free space (MotionCue)
   uint8_t sonar_sources = 0;     ///< valid sonars whose cone meets the zone
   uint8_t pir_sources = 0;       ///< valid PIRs whose view meets the zone
 };
@@ -131,15 +133,24 @@ private:
     bool hold = false;             ///< a human was last seen here with an echo
     double hold_range_m = 0.0;     ///< where (range from base_link) that echo was [m]
     double last_human_s = 0.0;     ///< stamp of the last HUMAN decision [s]
+    bool moved = false;            ///< the zone's echo moved within MotionCueParams::hold_s
+    double moved_range_m = 0.0;    ///< where that echo last was (range from base_link) [m]
+    double moved_s = 0.0;          ///< when [s]
   };
 
   void rejectFrame(FusionOutput& out) const;
   ZoneClass decide(const ZoneEvidence& z) const;
+  /// Extends this frame's zone_moving_[zone] by the zone's recent motion
+  /// (MotionCueParams::hold_s) and records it.
+  void updateMoved(std::size_t zone, double stamp_s, double range_m);
+  /// A valid, triggered PIR of @p frame sees @p zone (only then is its motion asked).
+  bool triggeredPirSees(std::size_t zone, const SensorFrame& frame) const;
 
   FusionParams params_;
   RobotConfig robot_;
   std::vector<ZoneSensors> zone_sensors_;
   std::vector<ZoneMemory> memory_;
+  MotionCue motion_;
   bool has_last_stamp_ = false;
   double last_stamp_s_ = 0.0;
 
@@ -148,6 +159,8 @@ private:
   std::vector<uint8_t> pir_ok_;
   std::vector<uint8_t> zone_has_echo_;
   std::vector<uint8_t> pir_explained_;
+  std::vector<uint8_t> zone_moving_;
+  std::vector<uint8_t> pir_sees_moving_;
   std::vector<MassFunction> sources_;
 };
 

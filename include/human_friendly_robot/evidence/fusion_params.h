@@ -5,6 +5,7 @@
 #pragma once
 
 #include "human_friendly_robot/evidence/combination.h"
+#include "human_friendly_robot/evidence/motion_cue.h"
 #include "human_friendly_robot/evidence/sensor_model.h"
 #include "human_friendly_robot/evidence/zone.h"
 
@@ -96,6 +97,10 @@ struct FusionParams
   PirModelParams pir;        ///< PIR model (masses, reliability, attribution)
   DecisionParams decision;   ///< thresholds of paper step 5
   TemporalParams temporal;   ///< memory between frames (default mode and why: see TemporalMode)
+  /// Which echo in a triggered PIR's view is the warm mover (MotionCue): when
+  /// one of them is MOVING, the PIR's human evidence goes to the zones with
+  /// moving echoes only; otherwise to every echo zone in view.
+  MotionCueParams motion;
   /// Perception::trusted stays true with at most this many untrusted zones
   /// (faulted sensors, total conflict). Default 0: any blind zone stops the robot.
   int max_untrusted_zones = 0;

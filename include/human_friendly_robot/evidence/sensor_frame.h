@@ -4,6 +4,8 @@
 /// convert into this; nothing here knows about LCM or ROS.
 #pragma once
 
+#include "human_friendly_robot/common/geometry.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +32,11 @@ struct SensorFrame
   std::vector<bool> pir_triggered;
   /// Per PIR: 0 = fault, else valid. Empty = all valid; otherwise one entry per PIR.
   std::vector<uint8_t> pir_valid;
+  /// True when odom_pose is known (the bridge has odometry); false turns the
+  /// motion cue (MotionCue) off for this frame.
+  bool odom_valid = false;
+  /// Pose of base_link in odom when the frame was sampled (REP 105).
+  Pose2 odom_pose;
 };
 
 }  // namespace hfr::evidence

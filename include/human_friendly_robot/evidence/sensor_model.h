@@ -60,6 +60,11 @@ struct PirModelParams
   /// (a heat source, or a person in a sonar gap) still supports every zone it
   /// sees, where it then conflicts with the sonars' "free".
   bool attribute_to_echo_zones = true;
+  /// True: when none of those echoes moved (MotionCue), the k echo zones in
+  /// view share the evidence (coverage / k each): the warm body is in one of
+  /// them, not in each. False (the default; measured with
+  /// MotionCueParams::enabled): each gets all of it.
+  bool share_among_echo_zones = false;
 
   /// Every problem, one sentence each starting with @p prefix; empty when valid.
   std::vector<std::string> validate(const std::string& prefix) const;

@@ -110,7 +110,10 @@ fusion:
   zones:
     - {bearing_min_rad: -3.14159, bearing_max_rad: 3.14159, range_min_m: 0.2, range_max_m: 3.2}
   sonar: {occupied_mass: 0.7, free_mass: 0.8, reliability: 0.9, range_tolerance_m: 0.1}
-  pir: {triggered_human_mass: 0.6, silent_not_human_mass: 0.2, reliability: 0.85, attribute_to_echo_zones: false}
+  pir: {triggered_human_mass: 0.6, silent_not_human_mass: 0.2, reliability: 0.85, attribute_to_echo_zones: false,
+        share_among_echo_zones: true}
+  motion: {enabled: true, history_s: 0.8, max_history_frames: 16, free_margin_m: 0.1, arc_samples: 7,
+           min_free_cones: 3, hold_s: 0.5, hold_range_tolerance_m: 0.25}
   decision: {human_threshold: 0.55, conflict_threshold: 0.4, occupied_threshold: 0.45, not_human_threshold: 0.25, free_threshold: 0.6}
   temporal: {mode: per_frame, memory_time_constant_s: 2.0, stationary_hold_s: 5.0, hold_range_tolerance_m: 0.2}
 )");
@@ -123,6 +126,15 @@ fusion:
   EXPECT_NEAR(p.sonar.range_tolerance_m, 0.1, EXACT);
   EXPECT_NEAR(p.pir.reliability, 0.85, EXACT);
   EXPECT_FALSE(p.pir.attribute_to_echo_zones);
+  EXPECT_TRUE(p.pir.share_among_echo_zones);
+  EXPECT_TRUE(p.motion.enabled);
+  EXPECT_NEAR(p.motion.history_s, 0.8, EXACT);
+  EXPECT_EQ(p.motion.max_history_frames, 16);
+  EXPECT_NEAR(p.motion.free_margin_m, 0.1, EXACT);
+  EXPECT_EQ(p.motion.arc_samples, 7);
+  EXPECT_EQ(p.motion.min_free_cones, 3);
+  EXPECT_NEAR(p.motion.hold_s, 0.5, EXACT);
+  EXPECT_NEAR(p.motion.hold_range_tolerance_m, 0.25, EXACT);
   EXPECT_NEAR(p.decision.free_threshold, 0.6, EXACT);
   EXPECT_NEAR(p.decision.conflict_threshold, 0.4, EXACT);
   EXPECT_EQ(p.temporal.mode, TemporalMode::PER_FRAME);
@@ -149,6 +161,7 @@ fusion:
   rule: majority
   sonar: {reliability: 1.5, colour: red}
   temporal: {mode: forever, memory_time_constant_s: fast}
+  motion: {arc_samples: 6}
   zones:
     - {bearing_min_rad: 0.0, bearing_max_rad: 1.0, range_min_m: 0.2}
 )");
@@ -166,6 +179,7 @@ fusion:
     EXPECT_TRUE(mentions(errors, "fusion.temporal.memory_time_constant_s: expected a number"));
     EXPECT_TRUE(mentions(errors, "fusion.zones[0].range_max_m: is required"));
     EXPECT_TRUE(mentions(errors, "sonar.reliability must be in [0, 1]"));
+    EXPECT_TRUE(mentions(errors, "motion.arc_samples must be odd"));
     for (const std::string& s : errors) EXPECT_EQ(s.rfind("bad.yaml", 0), 0u) << s;
   }
 }
