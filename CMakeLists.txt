@@ -208,6 +208,9 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_options(test_${_mod} PRIVATE ${HFR_WARNINGS})
     endif()
   endforeach()
+  # The renderer test reads the written video back with OpenCV.
+  target_include_directories(test_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIR})
+  target_link_libraries(test_sim ${OpenCV_LIBS})
 
   # LCM tests: they send datagrams, so the test command runs them inside the
   # private network namespace (scripts/netns); each refuses to run outside it.

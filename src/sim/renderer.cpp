@@ -1,11 +1,11 @@
 #include "human_friendly_robot/sim/renderer.h"
 
+#include "human_friendly_robot/sim/avi_writer.h"
 #include "human_friendly_robot/sim/simulator.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +17,9 @@ namespace {
 
 constexpr int SHIFT = 4;  // sub-pixel bits for OpenCV drawing
 constexpr double SUB = 1 << SHIFT;
+// Video frames: libjpeg through cv::imencode into our own MJPG .avi (AviWriter),
+// three to four times faster than cv::VideoWriter's built-in MJPG encoder.
+constexpr int JPEG_QUALITY = 90;
 
 cv::Scalar bgr(const Rgb& c) { return cv::Scalar(c.b, c.g, c.r); }
 
@@ -56,7 +59,8 @@ struct Renderer::Impl
   RenderParams p;
   Vec2 world;
   cv::Mat image;
-  cv::VideoWriter video;
+  AviWriter video;
+  std::vector<unsigned char> jpeg;  // reused encode buffer
   int line_type = cv::LINE_AA;
 
   // Sub-pixel (fixed point) image coordinates of a world point.
@@ -311,30 +315,30 @@ bool Renderer::writePng(const std::string& file) const
 bool Renderer::openVideo(const std::string& file, double fps)
 {
   closeVideo();
-  if (!(fps > 0.0)) return false;
+  return impl_->video.open(file, impl_->image.cols, impl_->image.rows, fps);
+}
+
+bool Renderer::writeVideoFrame()
+{
+  Impl& m = *impl_;
+  if (!m.video.isOpen()) return false;
   try
   {
-    return impl_->video.open(file, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, impl_->image.size(), true);
+    if (!cv::imencode(".jpg", m.image, m.jpeg, {cv::IMWRITE_JPEG_QUALITY, JPEG_QUALITY})) return false;
   }
   catch (const cv::Exception&)
   {
     return false;
   }
-}
-
-bool Renderer::writeVideoFrame()
-{
-  if (!impl_->video.isOpened()) return false;
-  impl_->video.write(impl_->image);
-  return true;
+  return m.video.write(m.jpeg);
 }
 
 void Renderer::closeVideo()
 {
-  if (impl_ && impl_->video.isOpened()) impl_->video.release();
+  if (impl_) impl_->video.close();
 }
 
-bool Renderer::videoOpen() const { return impl_->video.isOpened(); }
+bool Renderer::videoOpen() const { return impl_->video.isOpen(); }
 
 int Renderer::width() const { return impl_->image.cols; }
 int Renderer::height() const { return impl_->image.rows; }

@@ -10,9 +10,9 @@
 // --budget: wall time per measurement (default 2 s); --fps: video frames per
 // simulated second (default 5); --ppm: video scale (default 50 px/m);
 // --video keeps the video (default: a temp file, deleted); --snapshot writes
-// the last video frame as PNG. The video figure is bound by OpenCV's MJPG
-// encoder (about 1.4 ms per 424x324 frame here): 10 frames per sim second
-// halve it.
+// the last video frame as PNG. The video figure is bound by JPEG encoding
+// (libjpeg through cv::imencode, about 0.4 ms per 424x324 frame here, printed
+// with the drawing time): 10 frames per sim second halve it.
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/config/yaml_reader.h"
 #include "human_friendly_robot/sim/renderer.h"
@@ -44,6 +44,8 @@ struct Figures
   long long ticks = 0;
   long long frames = 0;
   long long video_frames = 0;
+  double render_s = 0.0;  ///< wall time drawing video frames
+  double encode_s = 0.0;  ///< wall time encoding and writing them
   double sim_s = 0.0;
   double wall_s = 0.0;
 };
@@ -70,8 +72,12 @@ void runOnce(const hfr::sim::Scenario& scenario, const hfr::RobotConfig& robot, 
     ++f.frames;
     if (renderer && sim.timeUs() >= next_render_us)
     {
+      const Clock::time_point t0 = Clock::now();
       renderer->render(sim);
+      const Clock::time_point t1 = Clock::now();
       renderer->writeVideoFrame();
+      f.render_s += std::chrono::duration<double>(t1 - t0).count();
+      f.encode_s += std::chrono::duration<double>(Clock::now() - t1).count();
       ++f.video_frames;
       next_render_us += frame_us;
     }
@@ -102,7 +108,9 @@ void print(const char* what, const Figures& f, double target)
               what, f.runs, f.sim_s, f.wall_s, f.ticks / f.wall_s, f.frames / f.wall_s, rtf, target,
               rtf >= target ? "met" : "MISSED");
   if (f.video_frames > 0)
-    std::printf("%-9s %lld video frames, %.0f frames/s written\n", "", f.video_frames, f.video_frames / f.wall_s);
+    std::printf("%-9s %lld video frames, %.0f frames/s written: %.2f ms drawing + %.2f ms encoding per frame\n", "",
+                f.video_frames, f.video_frames / f.wall_s, 1e3 * f.render_s / f.video_frames,
+                1e3 * f.encode_s / f.video_frames);
 }
 
 }  // namespace

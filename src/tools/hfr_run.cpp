@@ -10,7 +10,8 @@
 // --trace (in process) writes one CSV row per sensor frame: the ground truth
 // (robot pose, human positions), fusion's zone decisions (one letter per zone:
 // F free, O object, H human, U unknown; lower case = no echo in the zone), the
-// echoes that moved (m, see evidence::MotionCue), the nearest human and obstacle, and the command with the controller's case.
+// echoes that moved (m, see evidence::MotionCue), the nearest human and obstacle, and the command with the
+// controller's case and the governor's speed cap (99 = none) and its cause.
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -139,9 +140,12 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
   const hfr::Pose2& pose = sim.robotPose();
   std::snprintf(head, sizeof(head), "%s,%d,%.3f,%.3f,%.3f,%.4f,", sc.name.c_str(), sc.seed, sim.timeS(), pose.x_m,
                 pose.y_m, pose.yaw_rad);
-  char cmd[96];
-  std::snprintf(cmd, sizeof(cmd), "%.3f,%.3f,%s,%s", c.v_m_s, c.omega_rad_s, hfr::control::toString(c.vpf_case),
-                hfr::control::toString(c.status));
+  static const char* const CAUSES[] = {"", "human", "unknown", "obstacle"};
+  const auto cause = static_cast<unsigned>(c.speed_cap.cause);
+  char cmd[128];
+  std::snprintf(cmd, sizeof(cmd), "%.3f,%.3f,%s,%s,%.3f,%s", c.v_m_s, c.omega_rad_s, hfr::control::toString(c.vpf_case),
+                hfr::control::toString(c.status), std::min(c.speed_cap.max_forward_m_s, 99.0),
+                cause < 4 ? CAUSES[cause] : "?");
   std::string humans;
   for (const hfr::sim::HumanState& h : sim.world().humans())
   {
@@ -308,7 +312,7 @@ int main(int argc, char** argv)
       return 2;
     }
     *trace << "scenario,seed,t_s,x_m,y_m,yaw_rad,zones,moving,human_r_m,human_b_rad,obstacle_r_m,obstacle_b_rad,"
-              "v_m_s,omega_rad_s,case,status,humans_xy_m\n";
+              "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m\n";
   }
   if (!o.summary_only)
     std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",

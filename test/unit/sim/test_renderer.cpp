@@ -3,6 +3,8 @@
 #include "human_friendly_robot/sim/simulator.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <dirent.h>
 
@@ -146,6 +148,26 @@ TEST(Renderer, WritesPngVideoAndTrajectory)
   EXPECT_GT(fileSize(png), 1000);
   EXPECT_GT(fileSize(traj), 1000);
   EXPECT_GT(fileSize(avi), 10000);
+  // OpenCV reads the video back (its built-in MJPG .avi reader and the
+  // default backend): 20 frames of the rendered size, the last one as drawn.
+  for (const int api : {cv::CAP_OPENCV_MJPEG, cv::CAP_ANY})
+  {
+    cv::VideoCapture in(avi, api);
+    ASSERT_TRUE(in.isOpened()) << "backend " << api;
+    EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_COUNT), 20.0) << "backend " << api;
+    cv::Mat frame, last;
+    int n = 0;
+    while (in.read(frame)) frame.copyTo(last), ++n;
+    EXPECT_EQ(n, 20) << "backend " << api;
+    ASSERT_EQ(last.cols, r.width());
+    ASSERT_EQ(last.rows, r.height());
+    const Pixel robot = r.toPixel(sim.robotPose().position());
+    const cv::Vec3b v = last.at<cv::Vec3b>(robot.row, robot.col);
+    const Rgb drawn = r.pixel(robot.col, robot.row);
+    EXPECT_NEAR(v[2], drawn.r, 40) << "backend " << api;  // JPEG is lossy
+    EXPECT_NEAR(v[1], drawn.g, 40) << "backend " << api;
+    EXPECT_NEAR(v[0], drawn.b, 40) << "backend " << api;
+  }
   EXPECT_FALSE(r.writePng("/nonexistent/dir/x.png"));
   std::remove(png.c_str());
   std::remove(avi.c_str());
