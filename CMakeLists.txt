@@ -276,4 +276,11 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/scenario/scenario.test ARGS scenario:=${_scenario}
       DEPENDENCIES scenario_check simulator hfr_nodelets)
   endforeach()
+
+  # Full-stack determinism: the same lockstep run three times, once with the
+  # nodelet manager frozen again and again; the results must not differ.
+  set(_det_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/stack-lockstep_determinism.xml)
+  catkin_run_tests_target(stack lockstep_determinism stack-lockstep_determinism.xml
+    COMMAND "${PROJECT_SOURCE_DIR}/test/stack/lockstep_determinism.py --scenario ${PROJECT_SOURCE_DIR}/scenarios/crossing.yaml --results ${_det_xml}"
+    DEPENDENCIES simulator hfr_nodelets)
 endif()

@@ -7,6 +7,8 @@
        doc="udpm on the robot (keep ttl=0), file:///path.log to replay a log"/>
   <arg name="stamp_from_peer_clock" default="false"
        doc="stamp with the MCU/driver utime (true for the simulator, whose clock is ROS time)"/>
+  <arg name="watchdogs_on_peer_clock" default="false"
+       doc="cmd_vel and sensor watchdogs on the MCU/driver clock (true only for the simulator in lockstep)"/>
 
   <!-- no bond: Debian's bondcpp crashes the manager at teardown (boost::lock_error) -->
   <node pkg="nodelet" type="nodelet" name="lcm_bridge" required="true" output="screen"
@@ -15,5 +17,6 @@
     <rosparam command="load" file="$(arg bridge_config)"/>
     <param name="bridge/lcm_url" value="$(arg lcm_url)"/>
     <param name="bridge/stamp_from_peer_clock" value="$(arg stamp_from_peer_clock)"/>
+    <param name="bridge/watchdogs_on_peer_clock" value="$(arg watchdogs_on_peer_clock)"/>
   </node>
 </launch>

@@ -9,6 +9,7 @@
   <arg name="vpf_config" default="$(find human_friendly_robot)/config/vpf.yaml"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="stamp_from_peer_clock" default="false" doc="true against the simulator"/>
+  <arg name="watchdogs_on_peer_clock" default="false" doc="true against the simulator in lockstep"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" required="true" output="screen">
     <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
@@ -19,6 +20,7 @@
     <arg name="robot_config" value="$(arg robot_config)"/>
     <arg name="bridge_config" value="$(arg bridge_config)"/>
     <arg name="stamp_from_peer_clock" value="$(arg stamp_from_peer_clock)"/>
+    <arg name="watchdogs_on_peer_clock" value="$(arg watchdogs_on_peer_clock)"/>
   </include>
   <include file="$(find human_friendly_robot)/launch/fusion.launch">
     <arg name="manager" value="$(arg manager)"/>

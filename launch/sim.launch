@@ -25,6 +25,8 @@
     <arg name="fusion_config" value="$(arg fusion_config)"/>
     <arg name="vpf_config" value="$(arg vpf_config)"/>
     <arg name="stamp_from_peer_clock" value="true"/>
+    <!-- in lockstep the simulator's clock waits for the stack: a host stall must not trip a watchdog -->
+    <arg name="watchdogs_on_peer_clock" value="$(eval time_mode == 'lockstep')"/>
   </include>
 
   <!-- required by default: when the scenario ends, the whole launch ends -->

@@ -14,6 +14,7 @@ void read(YamlReader& r, bridge::BridgeParams& p)
   r.get("driver_timeout_ms", p.driver_timeout_ms);
   r.get("sonar_field_of_view_margin", p.sonar_field_of_view_margin);
   r.get("stamp_from_peer_clock", p.stamp_from_peer_clock);
+  r.get("watchdogs_on_peer_clock", p.watchdogs_on_peer_clock);
   YamlReader v = r.child("validator");
   v.get("range_tolerance_m", p.validator.range_tolerance_m);
   v.get("max_utime_jump_s", p.validator.max_utime_jump_s);

@@ -22,6 +22,8 @@ double BridgeRos::steadyNow()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+double BridgeRos::watchdogNow() const { return params_.watchdogs_on_peer_clock ? peer_now_s_ : steadyNow(); }
+
 ros::Time BridgeRos::peerStamp(int64_t utime)
 {
   ros::Time t;
@@ -112,7 +114,9 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
     check = validator_->check(frame);
     if (check.drop) return;
     if (params_.stamp_from_peer_clock) stamp = peerStamp(frame.utime);
-    if (check.usable) commander_->sensorFrame(frame.seq, steadyNow(), 1e-6 * static_cast<double>(frame.utime));
+    const double frame_time_s = 1e-6 * static_cast<double>(frame.utime);
+    if (check.usable) peer_now_s_ = std::max(peer_now_s_, frame_time_s);
+    if (check.usable) commander_->sensorFrame(frame.seq, watchdogNow(), frame_time_s);
     if (check.problems) last_problem_ = "frame " + std::to_string(frame.seq) + ": " + bridge::describeProblems(check.problems);
     if (!check.usable) ROS_WARN_STREAM_THROTTLE(1.0, "SENSOR_FRAME " << frame.seq << " rejected: " << check.reason);
     ++frames_published_;
@@ -160,8 +164,10 @@ void BridgeRos::onMotorState(const uint8_t* data, size_t size)
     }
     ++motor_states_;
     last_motor_state_s_ = steadyNow();
+    // A utime from the future only makes the peer-clock watchdogs stop the motors sooner.
+    peer_now_s_ = std::max(peer_now_s_, 1e-6 * static_cast<double>(state.utime));
     const int32_t old_faults = commander_->lastMotorFaults();
-    commander_->motorState(state, last_motor_state_s_);
+    commander_->motorState(state, watchdogNow());
     if (commander_->lastMotorFaults() && !old_faults)
       ROS_ERROR_STREAM("motor driver fault flags 0x" << std::hex << state.fault_flags << ": stopping");
     const bridge::OdomUpdate u = odometry_->update(state.left_ticks, state.right_ticks, state.utime);
@@ -201,7 +207,7 @@ void BridgeRos::onMcuHeartbeat(const uint8_t* data, size_t size)
 void BridgeRos::onCmdVel(const geometry_msgs::TwistConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  const double now_s = steadyNow();
+  const double now_s = watchdogNow();
   if (!commander_->setTwist(fromMsg(*msg), now_s))
   {
     last_problem_ = "cmd_vel with NaN or inf refused";
@@ -223,7 +229,7 @@ void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
 {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const double now_s = steadyNow();
+    const double now_s = watchdogNow();  // the heartbeat below keeps the steady clock
     const uint32_t reasons = commander_->stopReasons(now_s);
     if (reasons)
     {
@@ -236,16 +242,17 @@ void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
     {
       last_stop_reasons_ = 0;
     }
-    if (last_heartbeat_sent_s_ < 0.0 || now_s - last_heartbeat_sent_s_ >= params_.heartbeat_period_s)
+    const double steady_s = steadyNow();
+    if (last_heartbeat_sent_s_ < 0.0 || steady_s - last_heartbeat_sent_s_ >= params_.heartbeat_period_s)
     {
       Heartbeat hb;
       hb.utime = static_cast<int64_t>(ros::WallTime::now().toNSec() / 1000);
       hb.seq = ++heartbeat_seq_;
       hb.name = "lcm_bridge";
       hb.state = reasons ? Heartbeat::State::WARN : Heartbeat::State::OK;
-      hb.uptime_ms = static_cast<int64_t>(1000.0 * (now_s - start_s_));
+      hb.uptime_ms = static_cast<int64_t>(1000.0 * (steady_s - start_s_));
       link_->publish(channel::HEARTBEAT_HOST, bridge::encode(hb));
-      last_heartbeat_sent_s_ = now_s;
+      last_heartbeat_sent_s_ = steady_s;
     }
   }
   updater_.update();
@@ -256,7 +263,7 @@ void BridgeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   using diagnostic_msgs::DiagnosticStatus;
   std::lock_guard<std::mutex> lock(mutex_);
   const double now_s = steadyNow();
-  const uint32_t reasons = commander_->stopReasons(now_s);
+  const uint32_t reasons = commander_->stopReasons(watchdogNow());
   const bool motor_silent = last_motor_state_s_ < 0.0 || now_s - last_motor_state_s_ > params_.motor_state_timeout_s;
   const bool mcu_silent = last_mcu_heartbeat_s_ < 0.0 || now_s - last_mcu_heartbeat_s_ > params_.mcu_heartbeat_timeout_s;
   if (!link_->healthy())
@@ -290,8 +297,9 @@ void BridgeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("sensor watchdog trips", commander_->sensorTrips());
   status.add("motor fault stops", commander_->faultStops());
   status.add("invalid cmd_vel", commander_->invalidCmdVels());
-  status.addf("cmd_vel age [s]", "%.3f", commander_->cmdVelAge(now_s));
-  status.addf("sensor frame age [s]", "%.3f", commander_->sensorAge(now_s));
+  status.addf("cmd_vel age [s]", "%.3f", commander_->cmdVelAge(watchdogNow()));
+  status.addf("sensor frame age [s]", "%.3f", commander_->sensorAge(watchdogNow()));
+  status.add("watchdog clock", params_.watchdogs_on_peer_clock ? "peer (MCU / driver utime)" : "steady");
   status.add("last problem", last_problem_);
 }
 

@@ -162,6 +162,8 @@ void SimRos::publishClock()
   clock_pub_.publish(c);
 }
 
+bool SimRos::stackUp() const { return host_alive_ && zones_sub_.getNumPublishers() > 0; }
+
 bool SimRos::waitForStack()
 {
   // The map -> odom transform is the start pose: odometry starts at zero there.
@@ -176,7 +178,9 @@ bool SimRos::waitForStack()
   static_tf_.sendTransform(t);
 
   const double deadline = wallNow() + options_.startup_timeout_s;
-  // 1. The bridge is up (its heartbeat), while the stack sees time and odometry.
+  // 1. The bridge is up (its heartbeat), while the stack sees time and
+  //    odometry, and fusion's human_zones reach us (else the first frames'
+  //    zones could be lost on a cold start and the detection counts differ).
   // 2. The controller has the goal (navigation_status says so).
   for (int phase = 0; phase < 2; ++phase)
   {
@@ -195,14 +199,16 @@ bool SimRos::waitForStack()
       }
       std::unique_lock<std::mutex> lock(mutex_);
       if (cv_.wait_for(lock, std::chrono::milliseconds(200),
-                       [&] { return phase == 0 ? host_alive_ : goal_acknowledged_; }))
+                       [&] { return phase == 0 ? stackUp() : goal_acknowledged_; }))
         break;
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!(phase == 0 ? host_alive_ : goal_acknowledged_))
+    if (!(phase == 0 ? stackUp() : goal_acknowledged_))
     {
-      ROS_ERROR_STREAM("simulator: " << (phase == 0 ? "no HEARTBEAT_HOST from the bridge" : "the controller did not acknowledge the goal")
-                                     << " within " << options_.startup_timeout_s << " s");
+      const char* what = phase == 1   ? "the controller did not acknowledge the goal"
+                         : host_alive_ ? "fusion's human_zones did not connect"
+                                       : "no HEARTBEAT_HOST from the bridge";
+      ROS_ERROR_STREAM("simulator: " << what << " within " << options_.startup_timeout_s << " s");
       return false;
     }
   }

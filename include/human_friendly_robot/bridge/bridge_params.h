@@ -34,6 +34,14 @@ struct BridgeParams
   /// utime, for peers whose clock is ROS time (the simulator), which makes a
   /// lockstep run independent of when /clock reaches the bridge.
   bool stamp_from_peer_clock = false;
+  /// Which clock the cmd_vel and sensor watchdogs (and the commander's view
+  /// of "now") run on: false = the host's steady clock (the default, and the
+  /// only safe choice on a robot: it also runs when the MCU falls silent);
+  /// true = the newest MCU / driver utime received, for the simulator in
+  /// lockstep, whose clock stops while it waits for the stack: a host stall
+  /// (a descheduled process, swapping) then cannot trip a watchdog and
+  /// change the run. The simulated driver still enforces timeout_ms.
+  bool watchdogs_on_peer_clock = false;
   ValidatorParams validator;
 
   /// Sensor watchdog timeout [s].

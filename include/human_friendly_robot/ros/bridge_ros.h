@@ -49,6 +49,9 @@ private:
   void sendCommand(double now_s, bool answers_frame);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   static double steadyNow();
+  /// The commander's clock [s]: steadyNow(), or with watchdogs_on_peer_clock
+  /// the newest MCU / driver time received. Call with mutex_ held.
+  double watchdogNow() const;
   static ros::Time peerStamp(int64_t utime);
 
   ros::NodeHandle nh_;
@@ -60,6 +63,7 @@ private:
   std::unique_ptr<bridge::MotorCommander> commander_;
   std::unique_ptr<bridge::Odometry> odometry_;
   double last_motor_state_s_ = -1.0;
+  double peer_now_s_ = 0.0;  // newest usable frame or motor state utime [s]
   double last_mcu_heartbeat_s_ = -1.0;
   double last_heartbeat_sent_s_ = -1.0;
   int32_t heartbeat_seq_ = 0;

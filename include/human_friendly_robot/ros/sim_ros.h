@@ -79,6 +79,8 @@ private:
     int seed = -1;  ///< >= 0 replaces the scenario's seed (repeated runs)
   };
 
+  /// The bridge heartbeats and fusion's human_zones are connected (mutex_ held).
+  bool stackUp() const;
   bool waitForStack();
   void publishFrameOutputs(const sim::StepOutput& out);
   void publishClock();

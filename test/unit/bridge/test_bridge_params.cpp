@@ -129,6 +129,7 @@ bridge:
   driver_timeout_ms: 250
   sonar_field_of_view_margin: 1.2
   stamp_from_peer_clock: true
+  watchdogs_on_peer_clock: true
   validator: {range_tolerance_m: 0.1, max_utime_jump_s: 2.0, reset_threshold: 50}
 )",
                                           p);
@@ -143,6 +144,7 @@ bridge:
   EXPECT_EQ(p.driver_timeout_ms, 250);
   EXPECT_NEAR(p.sonar_field_of_view_margin, 1.2, EXACT);
   EXPECT_TRUE(p.stamp_from_peer_clock);
+  EXPECT_TRUE(p.watchdogs_on_peer_clock);
   EXPECT_NEAR(p.validator.range_tolerance_m, 0.1, EXACT);
   EXPECT_NEAR(p.validator.max_utime_jump_s, 2.0, EXACT);
   EXPECT_EQ(p.validator.reset_threshold, 50);
