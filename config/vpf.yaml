@@ -26,6 +26,10 @@ vpf:
     # evidence also lands on walls next to a person) and re-deciding the side
     # made the robot hesitate in front of the person.
     human_rotation_hysteresis: 1.0
+  limits:
+    # Opt-in, beyond the paper: back away (up to this speed) from a person
+    # walking at the robot instead of turning on the spot first (0 = forward only).
+    max_reverse_speed_m_s: 0.0
   human_zone:
     human_active_radius_m: 0.4    # r_h, eq. 2
     # Eq. 3-5 with a walking person (0.8 m/s, the fastest in our scenarios)

@@ -16,6 +16,8 @@ constexpr double MIN_DIRECTION_M_S = 1e-9;
 // Room reserved for distinct human detections (one per zone is the most a
 // perception frame gives; more zones than this only cost an allocation).
 constexpr size_t MAX_DETECTIONS = 16;
+// V_sum more than 120 deg off the heading: back up (LimitParams::max_reverse_speed_m_s).
+constexpr double REVERSE_COS = -0.5;
 // Lateral crowd preference below this [-] leaves the V_roth side to the goal.
 constexpr double MIN_CROWD_PREFERENCE = 1e-6;
 
@@ -257,7 +259,7 @@ void VpfController::limitCommand(const RobotState& state, double now_s, double& 
   }
   v = ramp(v, prev_v, l.max_accel_m_s2, l.max_decel_m_s2, dt);
   omega = ramp(omega, prev_omega, l.max_angular_accel_rad_s2, l.max_angular_accel_rad_s2, dt);
-  v = clamp(v, 0.0, l.max_speed_m_s);
+  v = clamp(v, -l.max_reverse_speed_m_s, l.max_speed_m_s);
   omega = clamp(omega, -l.max_angular_speed_rad_s, l.max_angular_speed_rad_s);
 }
 
@@ -324,6 +326,21 @@ const Perception& VpfController::withoutHumans(const Perception& perception)
     no_humans_.nearest_obstacle = no_humans_.nearest_human;
   no_humans_.nearest_human = Nearest{};
   return no_humans_;
+}
+
+const Perception& VpfController::mirrored(const Perception& perception)
+{
+  mirrored_ = perception;  // reuses the capacity of the previous copy
+  for (ZoneReport& z : mirrored_.zones)
+  {
+    const double width_rad = z.bearing_max_rad - z.bearing_min_rad;
+    z.bearing_rad = wrapAngle(z.bearing_rad + PI);
+    z.bearing_min_rad = wrapAngle(z.bearing_min_rad + PI);
+    z.bearing_max_rad = z.bearing_min_rad + width_rad;
+  }
+  mirrored_.nearest_human.bearing_rad = wrapAngle(mirrored_.nearest_human.bearing_rad + PI);
+  mirrored_.nearest_obstacle.bearing_rad = wrapAngle(mirrored_.nearest_obstacle.bearing_rad + PI);
+  return mirrored_;
 }
 
 VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
@@ -405,16 +422,27 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   }
   t.v_sum = t.v_a + t.v_rep + t.v_rep_human + t.v_rot + t.v_rot_human + t.v_escape;  // V_sum, eq. 11
 
-  // V_sum -> differential drive: drive along it when it points ahead, turn toward it.
+  // V_sum -> differential drive: drive along it when it points ahead, turn
+  // toward it; when it points well behind and reversing is allowed, back
+  // along it and turn the rear toward it.
   const double speed = t.v_sum.norm();
   const double heading = std::atan2(t.v_sum.y(), t.v_sum.x());
-  double v = std::cos(heading) > 0.0 ? std::min(speed * std::cos(heading), v_mr) : 0.0;
-  double omega = speed > MIN_DIRECTION_M_S ? params_.limits.heading_gain_1_s * heading : 0.0;
+  const double c = std::cos(heading);
+  const double v_rev = params_.limits.max_reverse_speed_m_s;
+  const bool reverse = v_rev > 0.0 && c < REVERSE_COS;
+  double v = c > 0.0 ? std::min(speed * c, v_mr) : (reverse ? std::max(speed * c, -v_rev) : 0.0);
+  const double turn = reverse ? wrapAngle(heading - PI) : heading;
+  double omega = speed > MIN_DIRECTION_M_S ? params_.limits.heading_gain_1_s * turn : 0.0;
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.
   out.speed_cap = computeSpeedCap(params_.governor, perception, robot_.radius_m);
   v = std::min(v, out.speed_cap.max_forward_m_s);
+  if (v < 0.0)
+  {
+    out.reverse_cap = computeSpeedCap(params_.governor, mirrored(perception), robot_.radius_m);
+    v = std::max(v, -out.reverse_cap.max_forward_m_s);
+  }
 
   // Wheel-speed limit: scale v and omega together so the path's curvature is kept.
   const DriveConfig& d = robot_.drive;

@@ -28,6 +28,8 @@ std::vector<std::string> LimitParams::validate() const
 {
   std::vector<std::string> e;
   if (!positiveFinite(max_speed_m_s)) e.push_back("max_speed_m_s must be > 0 m/s");
+  if (!(std::isfinite(max_reverse_speed_m_s) && max_reverse_speed_m_s >= 0.0))
+    e.push_back("max_reverse_speed_m_s must be >= 0 m/s");
   if (!positiveFinite(max_accel_m_s2)) e.push_back("max_accel_m_s2 must be > 0 m/s^2");
   if (!positiveFinite(max_decel_m_s2)) e.push_back("max_decel_m_s2 must be > 0 m/s^2");
   if (!positiveFinite(max_angular_speed_rad_s)) e.push_back("max_angular_speed_rad_s must be > 0 rad/s");

@@ -69,7 +69,7 @@ struct VpfTerms
 /// The result of one step.
 struct VpfOutput
 {
-  double v_m_s = 0.0;                ///< forward speed command [m/s], >= 0
+  double v_m_s = 0.0;                ///< speed command [m/s]; < 0 (reverse) only with LimitParams::max_reverse_speed_m_s > 0
   double omega_rad_s = 0.0;          ///< yaw rate command [rad/s]
   NavStatus status = NavStatus::IDLE;
   StopReason reason = StopReason::NONE;  ///< NONE unless status is STOPPED
@@ -79,7 +79,8 @@ struct VpfOutput
   double human_clearance_m = std::numeric_limits<double>::infinity();     ///< nearest human in A0 [m]
   double obstacle_clearance_m = std::numeric_limits<double>::infinity();  ///< nearest obstacle in A1 [m]
   double gnron_scale = 1.0;          ///< factor applied to V_rep and V_rot [-]
-  SpeedCap speed_cap;                ///< governor verdict (applied to v_m_s)
+  SpeedCap speed_cap;                ///< governor verdict (applied to v_m_s when forward)
+  SpeedCap reverse_cap;              ///< the same for backing up (computed only when v_m_s < 0)
   bool escaping = false;             ///< an escape manoeuvre is running
   StuckKind stuck = StuckKind::NONE; ///< failure detected in this step
 };
@@ -134,6 +135,9 @@ private:
                  double now_s);
   /// @p perception with every HUMAN zone (and the nearest human) turned into an obstacle.
   const Perception& withoutHumans(const Perception& perception);
+  /// @p perception seen from the rear (bearings and zones turned by pi), so
+  /// that the governor's forward caps become caps on backing up.
+  const Perception& mirrored(const Perception& perception);
   /// Nearest human in A0 and nearest obstacle in A1; fills humans_ with the
   /// distinct humans in A0 (nearest first) when field.sum_human_terms.
   void findDetections(const Perception& perception, Detection& human, Detection& obstacle);
@@ -170,6 +174,7 @@ private:
 
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
   Perception no_humans_;           ///< perception with HUMAN turned into OBJECT (human_priority false)
+  Perception mirrored_;            ///< perception turned by pi (reverse caps)
 
 };
 

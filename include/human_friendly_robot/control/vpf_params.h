@@ -19,6 +19,14 @@ namespace hfr::control {
 struct LimitParams
 {
   double max_speed_m_s = 0.5;            ///< V_mr (eq. 4, 7) and the cap on v [m/s]
+  /// Beyond the paper: when V_sum points more than 120 deg away from the
+  /// heading (a person walking at the robot from ahead), back away along it
+  /// at up to this speed [m/s] while turning the rear toward it, instead of
+  /// first turning on the spot. 0 (the default) = the paper's forward-only
+  /// conversion. Capped by the governor for what lies behind, >= 0. On the
+  /// 500-scenario suite 0.5 m/s gave 51 human contacts in 35 runs against 60
+  /// in 39: within the spread of nearby settings (about +-10), so it stays off.
+  double max_reverse_speed_m_s = 0.0;
   double max_accel_m_s2 = 1.0;           ///< |dv/dt| while speeding up [m/s^2] (a_mry of eq. 4)
   double max_decel_m_s2 = 1.0;           ///< |dv/dt| while slowing down [m/s^2]
   double max_angular_speed_rad_s = 1.5;  ///< |omega| cap [rad/s]

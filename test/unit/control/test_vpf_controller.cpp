@@ -499,3 +499,68 @@ TEST(VpfController, ConstructorRejectsInvalidParams)
   EXPECT_STREQ(toString(NavStatus::GOAL_REACHED), "GOAL_REACHED");
   EXPECT_STREQ(toString(VpfCase::HUMAN), "HUMAN");
 }
+
+// A person 0.15 m ahead (inside the default A0 of 0.30 m), the goal behind
+// them: V_sum points back.
+TEST(VpfController, BacksAwayFromAPersonAheadOnlyWhenReversingIsAllowed)
+{
+  hfr::Perception p = eightZones(0.0);
+  put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.15, 0.05);
+  const Vec2 goal(6.0, 0.0);
+
+  VpfParams forward_only;  // the paper's conversion: turn on the spot, never back up
+  VpfController a(forward_only, robot());
+  double t = 0.0;
+  for (int i = 0; i < 40; ++i, t += DT_S)
+  {
+    hfr::Perception q = p;
+    q.stamp_s = t;
+    const VpfOutput out = a.step(at(0.0, 0.0, 0.0, t), goal, q, t);
+    EXPECT_GE(out.v_m_s, 0.0);
+  }
+
+  VpfParams reverse;
+  reverse.limits.max_reverse_speed_m_s = 0.3;
+  VpfController b(reverse, robot());
+  t = 0.0;
+  const VpfOutput out = repeat(b, at(0.0, 0.0, 0.0, 0.0), goal, p, 40, t);
+  EXPECT_EQ(out.vpf_case, VpfCase::HUMAN);
+  EXPECT_LT(out.v_m_s, -0.1);
+  EXPECT_GE(out.v_m_s, -0.3 - CMD_TOL);
+  // The rear turns toward V_sum (the heading error is taken from the rear).
+  const double heading = std::atan2(out.terms.v_sum.y(), out.terms.v_sum.x());
+  EXPECT_LT(std::cos(heading), -0.5);
+  EXPECT_GT(out.omega_rad_s * hfr::wrapAngle(heading - PI), 0.0);
+}
+
+TEST(VpfController, BackingUpIsCappedByWhatIsBehind)
+{
+  VpfParams reverse;
+  reverse.limits.max_reverse_speed_m_s = 0.5;
+  const Vec2 goal(6.0, 0.0);
+  for (const double behind_m : {0.02, 0.3, 1.0})
+  {
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.15, 0.0);
+    put(p, hfr::ZoneClass::OBJECT, robot().radius_m + behind_m, PI);
+    VpfController c(reverse, robot());
+    double t = 0.0;
+    const VpfOutput out = repeat(c, at(0.0, 0.0, 0.0, 0.0), goal, p, 40, t);
+    SCOPED_TRACE("obstacle behind at clearance " + std::to_string(behind_m));
+    EXPECT_LE(out.v_m_s, 0.0);
+    // The mirrored governor: no faster backwards than lets the robot stop short of it.
+    EXPECT_GE(out.v_m_s, -maxObstacleApproachSpeed(reverse.governor, behind_m) - CMD_TOL);
+    if (behind_m < 0.05)
+    {
+      EXPECT_NEAR(out.v_m_s, 0.0, CMD_TOL);
+    }
+    else
+    {
+      EXPECT_LT(out.v_m_s, 0.0);
+      EXPECT_EQ(out.reverse_cap.cause, SpeedLimitCause::OBSTACLE_STOP);
+    }
+  }
+  VpfParams bad;
+  bad.limits.max_reverse_speed_m_s = -0.1;
+  EXPECT_THROW(VpfController(bad, robot()), std::invalid_argument);
+}
