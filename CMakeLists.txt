@@ -277,6 +277,12 @@ if(CATKIN_ENABLE_TESTING)
       DEPENDENCIES scenario_check simulator hfr_nodelets)
   endforeach()
 
+  # The messages from Python (rostopic echo, rosbag, rqt need them).
+  set(_py_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-messages_from_python.xml)
+  catkin_run_tests_target(rosunit messages_from_python rosunit-messages_from_python.xml
+    COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_messages.py --gtest_output=xml:${_py_xml}"
+    DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
+
   # Full-stack determinism: the same lockstep run three times, once with the
   # nodelet manager frozen again and again; the results must not differ.
   set(_det_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/stack-lockstep_determinism.xml)

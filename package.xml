@@ -44,6 +44,8 @@
   <exec_depend>roslaunch</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>roslib</test_depend>
+  <test_depend>genpy</test_depend>
   <test_depend>gtest</test_depend>
 
   <export>
