@@ -1,11 +1,20 @@
 #include "human_friendly_robot/bridge/codec.h"
 
+#include <cstdint>
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 namespace hfr::bridge {
 
 void toLcm(const McuFrame& in, hfr_lcm::sensor_frame_t& out)
 {
+  // The counts are int16 on the wire: more readings could not be decoded.
+  constexpr size_t MAX_READINGS = INT16_MAX;
+  if (in.sonar_range_m.size() > MAX_READINGS || in.pir_triggered.size() > MAX_READINGS)
+    throw std::length_error("sensor_frame_t holds at most " + std::to_string(MAX_READINGS) +
+                            " sonar and PIR readings, got " + std::to_string(in.sonar_range_m.size()) + " and " +
+                            std::to_string(in.pir_triggered.size()));
   out.utime = in.utime;
   out.seq = in.seq;
   out.num_sonars = static_cast<int16_t>(in.sonar_range_m.size());

@@ -17,6 +17,8 @@
 
 namespace hfr::bridge {
 
+/// Plain -> LCM. @throws std::length_error (McuFrame) when an array is longer
+/// than its int16 count field can say.
 void toLcm(const McuFrame& in, hfr_lcm::sensor_frame_t& out);
 void toLcm(const MotorCommand& in, hfr_lcm::motor_command_t& out);
 void toLcm(const MotorState& in, hfr_lcm::motor_state_t& out);
@@ -39,7 +41,8 @@ bool decode(const void* data, size_t size, MotorCommand& out, std::string& error
 bool decode(const void* data, size_t size, MotorState& out, std::string& error);
 bool decode(const void* data, size_t size, Heartbeat& out, std::string& error);
 
-/// Encodes to a channel payload (for the simulator, tests and tools).
+/// Encodes to a channel payload (for the simulator, tests and tools); throws
+/// like toLcm().
 std::vector<uint8_t> encode(const McuFrame& in);
 std::vector<uint8_t> encode(const MotorCommand& in);
 std::vector<uint8_t> encode(const MotorState& in);

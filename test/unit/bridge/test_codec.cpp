@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -206,6 +208,23 @@ TEST(Codec, SensorFrameWithoutSensorsRoundTrips)
   std::string error;
   ASSERT_TRUE(bridge::decode(bytes.data(), bytes.size(), out, error)) << error;
   expectSameFrame(in, out);
+}
+
+TEST(Codec, ArraysLongerThanTheirInt16CountAreRefused)
+{
+  McuFrame in;
+  in.sonar_range_m.assign(32767, 1.0f);  // the most the count can say: encodes and decodes
+  const std::vector<uint8_t> bytes = bridge::encode(in);
+  McuFrame out;
+  std::string error;
+  ASSERT_TRUE(bridge::decode(bytes.data(), bytes.size(), out, error)) << error;
+  EXPECT_EQ(out.sonar_range_m.size(), 32767u);
+  in.sonar_range_m.push_back(1.0f);
+  EXPECT_THROW(bridge::encode(in), std::length_error);
+  McuFrame pirs;
+  pirs.pir_triggered.assign(40000, 0);
+  hfr_lcm::sensor_frame_t msg;
+  EXPECT_THROW(bridge::toLcm(pirs, msg), std::length_error);
 }
 
 TEST(Codec, MissingSonarStatusesAreEncodedAsFault)
