@@ -79,6 +79,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   s.get("oscillation_flips", p.stuck.oscillation_flips);
   s.get("oscillation_min_omega_rad_s", p.stuck.oscillation_min_omega_rad_s);
   s.get("escape_enabled", p.stuck.escape_enabled);
+  s.get("pause_while_yielding", p.stuck.pause_while_yielding);
   s.get("escape_time_s", p.stuck.escape_time_s);
   s.get("escape_speed_m_s", p.stuck.escape_speed_m_s);
   s.get("escape_until_progress", p.stuck.escape_until_progress);

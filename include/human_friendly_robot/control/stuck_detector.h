@@ -22,6 +22,14 @@ struct StuckParams
   int oscillation_flips = 6;           ///< this many flips inside the window means "oscillating" (2..32)
   double oscillation_min_omega_rad_s = 0.2;  ///< |omega| below this has no direction [rad/s]
   bool escape_enabled = true;          ///< false: stuck stops the robot at once (STOPPED(STUCK))
+  /// True (the default): while a person is in the human zone A0 (the HUMAN
+  /// case of eq. 11) the no-progress clock restarts: giving way to someone is
+  /// not a local minimum, and an escape started then leads away from the goal
+  /// for nothing (a robot waiting for a person walking back and forth in
+  /// front of it wandered off for 25 s). On the two 500-scenario suites of
+  /// docs/benchmark.md it raised success from 0.910 / 0.904 to 0.944 / 0.944.
+  /// False: people count like any other reason for no progress.
+  bool pause_while_yielding = true;
   /// Longest duration of one escape manoeuvre [s] (the whole of it unless
   /// escape_until_progress ends it earlier).
   double escape_time_s = 3.0;

@@ -564,3 +564,27 @@ TEST(VpfController, BackingUpIsCappedByWhatIsBehind)
   bad.limits.max_reverse_speed_m_s = -0.1;
   EXPECT_THROW(VpfController(bad, robot()), std::invalid_argument);
 }
+
+TEST(VpfController, GivingWayToAPersonIsNotBeingStuck)
+{
+  // A person stands in A0 right in front; the robot makes no progress for 30 s.
+  hfr::Perception p = eightZones(0.0);
+  put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.2, 0.0);
+  const Vec2 goal(5.0, 0.0);
+  for (const bool pause : {true, false})
+  {
+    VpfParams params;
+    params.stuck.pause_while_yielding = pause;
+    VpfController c(params, robot());
+    bool escaped = false;
+    for (double t = 0.0; t < 30.0; t += DT_S)
+    {
+      hfr::Perception q = p;
+      q.stamp_s = t;
+      const VpfOutput out = c.step(at(0.0, 0.0, 0.0, t), goal, q, t);
+      ASSERT_EQ(out.vpf_case, VpfCase::HUMAN);
+      escaped = escaped || out.escaping || out.stuck != StuckKind::NONE || out.status == NavStatus::STOPPED;
+    }
+    EXPECT_EQ(escaped, !pause) << (pause ? "pausing while yielding" : "people count as no progress");
+  }
+}
