@@ -26,6 +26,13 @@ vpf:
     # evidence also lands on walls next to a person) and re-deciding the side
     # made the robot hesitate in front of the person.
     human_rotation_hysteresis: 1.0
+    # V_roth only for people ahead (scaled by cos of their bearing, 0 beside
+    # and behind): going round someone beside the robot steered it into
+    # others and into walls. On two 500-scenario suites success 0.944 -> 0.980
+    # and 0.944 -> 0.980, human contacts 61 -> 50 and 55 -> 42; over 20 seeds
+    # crossing passes 20 (was 6) and the paper's scenario 8 (was 0), but
+    # head_on_corridor 0 (was 8): see docs/benchmark.md.
+    human_rotation_ahead_only: true
   limits:
     # Opt-in, beyond the paper: back away (up to this speed) from a person
     # walking at the robot instead of turning on the spot first (0 = forward only).

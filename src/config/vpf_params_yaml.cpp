@@ -24,6 +24,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   f.get("human_gain", p.field.human_gain);
   f.get("rotation_gain", p.field.rotation_gain);
   f.get("human_rotation_gain", p.field.human_rotation_gain);
+  f.get("human_rotation_ahead_only", p.field.human_rotation_ahead_only);
   f.get("obstacle_decay_m", p.field.obstacle_decay_m);
   f.get("human_decay_m", p.field.human_decay_m);
   f.get("min_distance_m", p.field.min_distance_m);

@@ -184,7 +184,8 @@ void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local,
                                                  f.rotation_hysteresis, freerSide(perception));
     t.v_rep_human = repulsiveVelocity(f.human_gain, nearest.clearance_m, nearest.bearing_rad, f.human_decay_m,
                                       f.min_distance_m);  // V_rephuman, eq. 9
-    t.v_rot_human = rotationalVelocity(f.human_rotation_gain, nearest.clearance_m, nearest.bearing_rad,
+    t.v_rot_human = rotationAheadWeight(nearest.bearing_rad) *
+                    rotationalVelocity(f.human_rotation_gain, nearest.clearance_m, nearest.bearing_rad,
                                        f.human_decay_m, f.min_distance_m, side);  // V_roth, eq. 10
     return;
   }
@@ -209,8 +210,16 @@ void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local,
                                        f.min_distance_m);  // V_rephuman, eq. 9, per person
   // V_roth, eq. 10, around the nearest person only: tangents of people on
   // different sides would point in opposite directions and cancel.
-  t.v_rot_human = rotationalVelocity(f.human_rotation_gain, h0.clearance_m, h0.bearing_rad, f.human_decay_m,
+  t.v_rot_human = rotationAheadWeight(h0.bearing_rad) *
+                  rotationalVelocity(f.human_rotation_gain, h0.clearance_m, h0.bearing_rad, f.human_decay_m,
                                      f.min_distance_m, side);
+}
+
+double VpfController::rotationAheadWeight(double bearing_rad) const
+{
+  // Ahead of the heading (weighting by the goal direction instead did worse
+  // on the benchmark suites and on the paper's scenario).
+  return params_.field.human_rotation_ahead_only ? std::max(0.0, std::cos(bearing_rad)) : 1.0;
 }
 
 void VpfController::shapeAttraction(const Perception& perception, Vec2& v_a) const

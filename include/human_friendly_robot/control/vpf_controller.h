@@ -135,6 +135,8 @@ private:
                  double now_s);
   /// @p perception with every HUMAN zone (and the nearest human) turned into an obstacle.
   const Perception& withoutHumans(const Perception& perception);
+  /// Factor of V_roth for a person at @p bearing_rad (FieldParams::human_rotation_ahead_only).
+  double rotationAheadWeight(double bearing_rad) const;
   /// @p perception seen from the rear (bearings and zones turned by pi), so
   /// that the governor's forward caps become caps on backing up.
   const Perception& mirrored(const Perception& perception);

@@ -20,6 +20,13 @@ struct FieldParams
   double human_gain = 0.7;              ///< gain of V_rephuman, eq. 9 [m^2/s]
   double rotation_gain = 0.5;           ///< gain of V_rot, eq. 10 [m^2/s]
   double human_rotation_gain = 0.5;     ///< gain of V_roth (eq. 10 applied to the human, eq. 11) [m^2/s]
+  /// True: V_roth is scaled by max(0, cos(bearing)) of the person it turns
+  /// around (bearing from the heading): full for someone ahead (going round
+  /// them), none for someone beside or behind, whom going round only steers
+  /// the robot into others or into walls.
+  /// False (the default): the paper's V_roth at any bearing. config/vpf.yaml
+  /// turns it on (measured there and in docs/benchmark.md).
+  bool human_rotation_ahead_only = false;
   /// obs_rad of eq. 8 and 10 [m]. The paper gives no value; g_rad's 0.4 m keeps
   /// the obstacle field as local as the goal's.
   double obstacle_decay_m = 0.4;

@@ -588,3 +588,23 @@ TEST(VpfController, GivingWayToAPersonIsNotBeingStuck)
     EXPECT_EQ(escaped, !pause) << (pause ? "pausing while yielding" : "people count as no progress");
   }
 }
+
+TEST(VpfController, RotationAroundAPersonOnlyForPeopleAheadWhenAsked)
+{
+  const Vec2 goal(5.0, 0.0);
+  for (const double bearing : {0.0, PI / 4.0, PI / 2.0, 3.0 * PI / 4.0, PI})
+  {
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.2, bearing);
+    VpfParams paper, ahead;
+    ahead.field.human_rotation_ahead_only = true;
+    VpfController a(paper, robot()), b(ahead, robot());
+    const VpfOutput oa = a.step(at(0.0, 0.0, 0.0, 0.0), goal, p, 0.0);
+    const VpfOutput ob = b.step(at(0.0, 0.0, 0.0, 0.0), goal, p, 0.0);
+    SCOPED_TRACE("bearing " + std::to_string(bearing));
+    ASSERT_EQ(oa.vpf_case, VpfCase::HUMAN);
+    EXPECT_GT(oa.terms.v_rot_human.norm(), 0.1);  // the paper's V_roth at every bearing
+    EXPECT_NEAR(ob.terms.v_rot_human.norm(), std::max(0.0, std::cos(bearing)) * oa.terms.v_rot_human.norm(), 1e-9);
+    EXPECT_NEAR((ob.terms.v_rep_human - oa.terms.v_rep_human).norm(), 0.0, EQ_TOL);  // repulsion unchanged
+  }
+}
