@@ -467,7 +467,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   // Stuck detection sees the final command; an escape starts on the next step.
   if (sp.enabled && !out.escaping)
   {
-    if (!was_moving_ || (sp.pause_while_yielding && out.vpf_case == VpfCase::HUMAN)) stuck_detector_.reset(now_s, d_goal);
+    const bool yielding = sp.pause_while_yielding && out.vpf_case == VpfCase::HUMAN;
+    if (!was_moving_ || yielding) stuck_detector_.reset(now_s, d_goal);
     out.stuck = stuck_detector_.update(now_s, d_goal, omega);
     if (out.stuck != StuckKind::NONE)
     {

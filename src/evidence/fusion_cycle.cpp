@@ -360,9 +360,9 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
           continue;
         // Without a moving echo the warm body is in one of the PIR's echo zones,
         // not in each: the evidence is shared among them.
-        const double share = (params_.pir.attribute_to_echo_zones && params_.pir.share_among_echo_zones &&
-                              pir_explained_[f.pir] > 1 && !pir_sees_moving_[f.pir])
-                                 ? 1.0 / pir_explained_[f.pir] : 1.0;
+        const bool shared = params_.pir.attribute_to_echo_zones && params_.pir.share_among_echo_zones &&
+                            pir_explained_[f.pir] > 1 && !pir_sees_moving_[f.pir];
+        const double share = shared ? 1.0 / pir_explained_[f.pir] : 1.0;
         sources_.push_back(pirMass(true, f.coverage * share, params_.pir));
       }
       else if (!hold)

@@ -69,7 +69,8 @@ struct VpfTerms
 /// The result of one step.
 struct VpfOutput
 {
-  double v_m_s = 0.0;                ///< speed command [m/s]; < 0 (reverse) only with LimitParams::max_reverse_speed_m_s > 0
+  /// Speed command [m/s]; < 0 (backing up) only with LimitParams::max_reverse_speed_m_s > 0.
+  double v_m_s = 0.0;
   double omega_rad_s = 0.0;          ///< yaw rate command [rad/s]
   NavStatus status = NavStatus::IDLE;
   StopReason reason = StopReason::NONE;  ///< NONE unless status is STOPPED
