@@ -1,16 +1,29 @@
 /// @file control_fixtures.h
 /// Synthetic inputs shared by the controller tests: eight 45-degree zones
 /// (zone 0 straight ahead, counter-clockwise, all FREE), a detection put into
-/// one of them, a robot state.
+/// one of them, a robot state, the reference robot and common tolerances.
 #pragma once
 
 #include "human_friendly_robot/common/geometry.h"
 #include "human_friendly_robot/common/perception.h"
+#include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/control/vpf_controller.h"
 
 #include <cmath>
+#include <limits>
 
 namespace hfr::control::test {
+
+constexpr double EQ_TOL = 1e-9;   // closed-form values
+constexpr double CMD_TOL = 1e-9;  // limits are applied exactly
+constexpr double DT_S = 0.05;     // the fusion period
+constexpr double INF = std::numeric_limits<double>::infinity();
+
+inline const RobotConfig& robot()
+{
+  static const RobotConfig r = RobotConfig::reference();
+  return r;
+}
 
 inline Perception eightZones(double stamp_s)
 {

@@ -14,23 +14,13 @@ using hfr::PI;
 using hfr::Vec2;
 using namespace hfr::control;
 using hfr::control::test::at;
+using hfr::control::test::CMD_TOL;
+using hfr::control::test::DT_S;
+using hfr::control::test::EQ_TOL;
+using hfr::control::test::INF;
+using hfr::control::test::robot;
 using hfr::control::test::eightZones;
 using hfr::control::test::put;
-
-namespace {
-
-constexpr double EQ_TOL = 1e-9;   // closed-form values
-constexpr double CMD_TOL = 1e-9;  // limits are applied exactly
-constexpr double DT_S = 0.05;     // the fusion period
-constexpr double INF = std::numeric_limits<double>::infinity();
-
-const hfr::RobotConfig& robot()
-{
-  static const hfr::RobotConfig r = hfr::RobotConfig::reference();
-  return r;
-}
-
-}  // namespace
 
 TEST(Unit, ApfRepulsionIsKhatibsFormula)
 {
