@@ -176,6 +176,7 @@ install(FILES ${HFR_LCM_JAR} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/jav
 install(DIRECTORY launch config scenarios lcm_types DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/lcm-spy scripts/netns DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/pin_cpu DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)  # launch-prefix of sim.launch
 
 ################################################################################
 if(CATKIN_ENABLE_TESTING)

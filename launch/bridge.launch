@@ -10,13 +10,19 @@
   <arg name="watchdogs_on_peer_clock" default="false"
        doc="cmd_vel and sensor watchdogs on the MCU/driver clock (true only for the simulator in lockstep)"/>
 
+  <arg name="inline_callbacks" default="true"
+       doc="run the per-frame callbacks in the thread that delivers the message (no worker-thread hop)"/>
+
   <!-- no bond: Debian's bondcpp crashes the manager at teardown (boost::lock_error) -->
   <node pkg="nodelet" type="nodelet" name="lcm_bridge" required="true" output="screen"
         args="load human_friendly_robot/BridgeNodelet $(arg manager) --no-bond">
+    <!-- the loader only asks the manager to load: spare it the /clock of a simulator -->
+    <remap from="/clock" to="clock_unused"/>
     <rosparam command="load" file="$(arg robot_config)"/>
     <rosparam command="load" file="$(arg bridge_config)"/>
     <param name="bridge/lcm_url" value="$(arg lcm_url)"/>
     <param name="bridge/stamp_from_peer_clock" value="$(arg stamp_from_peer_clock)"/>
     <param name="bridge/watchdogs_on_peer_clock" value="$(arg watchdogs_on_peer_clock)"/>
+    <param name="inline_callbacks" value="$(arg inline_callbacks)"/>
   </node>
 </launch>

@@ -15,6 +15,11 @@
   <arg name="robot_config" default="$(find human_friendly_robot)/config/robot.yaml"/>
   <arg name="fusion_config" default="$(find human_friendly_robot)/config/fusion.yaml"/>
   <arg name="vpf_config" default="$(find human_friendly_robot)/config/vpf.yaml"/>
+  <arg name="inline_callbacks" default="true" doc="see robot.launch"/>
+  <!-- Lockstep is a strict ping-pong between the simulator and the stack; on
+       the 2-vCPU VM we measured, a wake-up that crosses CPUs took 0.1-5 ms. -->
+  <arg name="cpu" default="first" doc="run the simulator and the nodelet manager on this CPU: a number, first (allowed), none"/>
+  <arg name="pin" value="$(find human_friendly_robot)/scripts/pin_cpu $(arg cpu)"/>
   <arg name="sim_required" default="true" doc="end the whole launch when the scenario ends"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -24,13 +29,16 @@
     <arg name="robot_config" value="$(arg robot_config)"/>
     <arg name="fusion_config" value="$(arg fusion_config)"/>
     <arg name="vpf_config" value="$(arg vpf_config)"/>
+    <arg name="inline_callbacks" value="$(arg inline_callbacks)"/>
+    <arg name="manager_prefix" value="$(arg pin)"/>
     <arg name="stamp_from_peer_clock" value="true"/>
     <!-- in lockstep the simulator's clock waits for the stack: a host stall must not trip a watchdog -->
     <arg name="watchdogs_on_peer_clock" value="$(eval time_mode == 'lockstep')"/>
   </include>
 
   <!-- required by default: when the scenario ends, the whole launch ends -->
-  <node pkg="human_friendly_robot" type="simulator" name="simulator" required="$(arg sim_required)" output="screen">
+  <node pkg="human_friendly_robot" type="simulator" name="simulator" required="$(arg sim_required)" output="screen"
+        launch-prefix="$(arg pin)">
     <rosparam command="load" file="$(arg robot_config)"/>
     <param name="scenario" value="$(arg scenario)"/>
     <param name="time_mode" value="$(arg time_mode)"/>

@@ -31,14 +31,16 @@ ros::Time BridgeRos::peerStamp(int64_t utime)
   return t;
 }
 
-BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater_(nh, pnh)
+BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), inline_queue_(nh.getCallbackQueue()), updater_(nh, pnh)
 {
   robot_ = RobotConfig::reference();
+  bool inline_callbacks = true;
   loadParams(pnh, [&](config::YamlReader& r) {
     config::YamlReader robot = r.child("robot");
     config::read(robot, robot_);
     config::YamlReader bridge = r.child("bridge");
     config::read(bridge, params_);
+    r.get("inline_callbacks", inline_callbacks);
     r.finish();
   });
   validator_ = std::make_unique<bridge::FrameValidator>(robot_, params_.validator);
@@ -74,7 +76,11 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater
   updater_.add(*state_rate_);
   updater_.add("lcm bridge", this, &BridgeRos::diagnose);
 
-  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &BridgeRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
+  ros::SubscribeOptions cmd = ros::SubscribeOptions::create<geometry_msgs::Twist>(
+      "cmd_vel", 10, [this](const geometry_msgs::TwistConstPtr& m) { onCmdVel(m); }, ros::VoidPtr(),
+      inline_callbacks ? &inline_queue_ : nullptr);
+  cmd.transport_hints = ros::TransportHints().tcpNoDelay();
+  cmd_sub_ = nh_.subscribe(cmd);
   // Steady clock on purpose: watchdogs must fire also when sim time stops.
   timer_ = nh_.createSteadyTimer(ros::WallDuration(params_.frame_period_s), &BridgeRos::onTimer, this);
 
@@ -89,6 +95,7 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater
 
 BridgeRos::~BridgeRos()
 {
+  cmd_sub_.shutdown();  // waits for a cmd_vel callback running in the controller's thread
   if (link_) link_->stop();
 }
 

@@ -11,8 +11,9 @@
 
 namespace hfr {
 
-FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater_(nh, pnh)
+FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), inline_queue_(nh.getCallbackQueue()), updater_(nh, pnh)
 {
+  bool inline_callbacks = true;
   evidence::FusionParams params;
   robot_ = RobotConfig::reference();
   loadParams(pnh, [&](config::YamlReader& r) {
@@ -23,6 +24,7 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater
     r.get("frame_period_s", frame_period_s_);
     stale_timeout_s_ = 3.0 * frame_period_s_;
     r.get("stale_timeout_s", stale_timeout_s_);
+    r.get("inline_callbacks", inline_callbacks);
     if (!(frame_period_s_ > 0.0)) r.error("frame_period_s", "must be > 0");
     if (!(stale_timeout_s_ > frame_period_s_)) r.error("stale_timeout_s", "must be > frame_period_s");
     for (const std::string& p : evidence::FusionCycle::problems(params, robot_)) r.error("fusion", p);
@@ -32,7 +34,11 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater
 
   zones_pub_ = nh_.advertise<human_friendly_robot::HumanZones>("human_zones", 10);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("visualization", 2);
-  frame_sub_ = nh_.subscribe("sensor_frame", 10, &FusionRos::onFrame, this, ros::TransportHints().tcpNoDelay());
+  ros::SubscribeOptions frame_options = ros::SubscribeOptions::create<human_friendly_robot::SensorFrame>(
+      "sensor_frame", 10, [this](const human_friendly_robot::SensorFrameConstPtr& m) { onFrame(m); }, ros::VoidPtr(),
+      inline_callbacks ? &inline_queue_ : nullptr);
+  frame_options.transport_hints = ros::TransportHints().tcpNoDelay();
+  frame_sub_ = nh_.subscribe(frame_options);
   updater_.setHardwareID("fusion");
   updater_.add("fusion", this, &FusionRos::diagnose);
   last_frame_wall_ = ros::WallTime::now();
@@ -42,72 +48,97 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), updater
   stale_timer_ = nh_.createWallTimer(ros::WallDuration(stale_timeout_s_ / 3.0), &FusionRos::onStaleCheck, this);
 }
 
+FusionRos::~FusionRos()
+{
+  // Both wait for a running callback (the frame's may be in the bridge's thread).
+  frame_sub_.shutdown();
+  stale_timer_.stop();
+}
+
 void FusionRos::onFrame(const human_friendly_robot::SensorFrameConstPtr& msg)
 {
-  last_frame_wall_ = ros::WallTime::now();
-  last_frame_stamp_ = ros::Time::now();
-  stale_ = false;
-  ++frames_;
-  if (!msg->valid)
+  const bool markers = markers_pub_.getNumSubscribers() > 0;  // not under mutex_: roscpp locks inside
+  Outgoing outgoing;
   {
-    ++rejected_frames_;
-    last_problem_ = "bridge rejected frame " + std::to_string(msg->seq) + ": " + msg->invalid_reason;
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_frame_wall_ = ros::WallTime::now();
+    last_frame_stamp_ = ros::Time::now();
+    stale_ = false;
+    ++frames_;
+    if (!msg->valid)
+    {
+      ++rejected_frames_;
+      last_problem_ = "bridge rejected frame " + std::to_string(msg->seq) + ": " + msg->invalid_reason;
+    }
+    last_seq_ = msg->seq;
+    fromMsg(*msg, frame_);
+    fusion_->fuse(frame_, out_);
+    if (!out_.perception.trusted) ++untrusted_frames_;
+    const std::vector<std::string> problems = out_.diagnostics.describe();
+    if (!problems.empty()) last_problem_ = problems.front();
+    std_msgs::Header header = msg->header;
+    header.frame_id = robot_.base_frame;
+    outgoing = makeMessages(out_, header, markers);
   }
-  last_seq_ = msg->seq;
-  fromMsg(*msg, frame_);
-  fusion_->fuse(frame_, out_);
-  if (!out_.perception.trusted) ++untrusted_frames_;
-  const std::vector<std::string> problems = out_.diagnostics.describe();
-  if (!problems.empty()) last_problem_ = problems.front();
-  std_msgs::Header header = msg->header;
-  header.frame_id = robot_.base_frame;
-  publish(out_, header);
-  updater_.update();
+  send(outgoing);
 }
 
 void FusionRos::onStaleCheck(const ros::WallTimerEvent&)
 {
-  // Under sim time, staleness is measured in sim time: a simulator that pauses
-  // (lockstep) pauses its sensors too. Otherwise on the wall clock, so that
-  // staleness is seen even if ROS time stops.
-  const double age_s = ros::Time::isSimTime() ? (ros::Time::now() - last_frame_stamp_).toSec()
-                                              : (ros::WallTime::now() - last_frame_wall_).toSec();
-  if (age_s <= stale_timeout_s_) return;
-  // Before the first frame there is nothing to retract (the bridge holds the
-  // motors); afterwards, tell the controller that nothing is known any more.
-  if (frames_ == 0)
+  const bool markers = markers_pub_.getNumSubscribers() > 0;
+  Outgoing outgoing;
   {
-    updater_.update();
-    return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Under sim time, staleness is measured in sim time: a simulator that
+    // pauses (lockstep) pauses its sensors too. Otherwise on the wall clock,
+    // so that staleness is seen even if ROS time stops.
+    const double age_s = ros::Time::isSimTime() ? (ros::Time::now() - last_frame_stamp_).toSec()
+                                                : (ros::WallTime::now() - last_frame_wall_).toSec();
+    // Before the first frame there is nothing to retract (the bridge holds
+    // the motors); afterwards, tell the controller that nothing around the
+    // robot is known any more.
+    if (age_s > stale_timeout_s_ && frames_ > 0)
+    {
+      if (!stale_) ++stale_events_;
+      stale_ = true;
+      evidence::FusionOutput blind;
+      fusion_->markBlind(ros::Time::now().toSec(), last_seq_, blind);
+      std_msgs::Header header;
+      header.stamp = ros::Time::now();
+      header.frame_id = robot_.base_frame;
+      outgoing = makeMessages(blind, header, markers);
+    }
   }
-  if (!stale_) ++stale_events_;
-  stale_ = true;
-  // Tell the controller that nothing around the robot is known any more.
-  evidence::FusionOutput blind;
-  fusion_->markBlind(ros::Time::now().toSec(), last_seq_, blind);
-  std_msgs::Header header;
-  header.stamp = ros::Time::now();
-  header.frame_id = robot_.base_frame;
-  publish(blind, header);
-  updater_.update();
+  send(outgoing);
+  updater_.update();  // here, not per frame: it locks mutex_ (diagnose) and publishes
 }
 
-void FusionRos::publish(const evidence::FusionOutput& out, const std_msgs::Header& header)
+FusionRos::Outgoing FusionRos::makeMessages(const evidence::FusionOutput& out, const std_msgs::Header& header,
+                                            bool markers) const
 {
-  human_friendly_robot::HumanZonesPtr zones = boost::make_shared<human_friendly_robot::HumanZones>();
+  Outgoing o;
+  auto zones = boost::make_shared<human_friendly_robot::HumanZones>();
   toMsg(out, header, *zones);
-  zones_pub_.publish(boost::shared_ptr<const human_friendly_robot::HumanZones>(zones));
-  if (markers_pub_.getNumSubscribers() > 0)
+  o.zones = zones;
+  if (markers)
   {
-    visualization_msgs::MarkerArrayPtr markers = boost::make_shared<visualization_msgs::MarkerArray>();
-    zoneMarkers(out.perception, header, *markers);
-    markers_pub_.publish(boost::shared_ptr<const visualization_msgs::MarkerArray>(markers));
+    auto array = boost::make_shared<visualization_msgs::MarkerArray>();
+    zoneMarkers(out.perception, header, *array);
+    o.markers = array;
   }
+  return o;
+}
+
+void FusionRos::send(const Outgoing& o)
+{
+  if (o.zones) zones_pub_.publish(o.zones);
+  if (o.markers) markers_pub_.publish(o.markers);
 }
 
 void FusionRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
 {
   using diagnostic_msgs::DiagnosticStatus;
+  std::lock_guard<std::mutex> lock(mutex_);
   if (stale_)
     status.summaryf(DiagnosticStatus::ERROR, "no sensor frame for more than %.2f s: zones UNKNOWN", stale_timeout_s_);
   else if (!out_.perception.trusted)

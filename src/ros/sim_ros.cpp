@@ -212,6 +212,9 @@ bool SimRos::waitForStack()
       return false;
     }
   }
+  // The status was only the goal handshake: its per-frame TCP message would
+  // compete with the frame -> command chain for the CPUs.
+  status_sub_.shutdown();
   std::lock_guard<std::mutex> lock(mutex_);
   commands_.clear();  // stop commands sent before the run began answer no frame
   return true;
@@ -363,15 +366,15 @@ int SimRos::run()
     if (lockstep)
     {
       const sim::StepOutput& out = sim_->runToNextSensorFrame();
-      publishClock();
       sendHeartbeat();
       publishFrameOutputs(out);
-      publishGroundTruth();
       if (out.sensor_frames.empty())
       {
         // A scripted sensor dropout: no frame to answer. Run in real time so
         // that the stack's wall-clock watchdogs see the silence as they would
         // on the robot, and apply the stop commands they send.
+        publishClock();
+        publishGroundTruth();
         std::this_thread::sleep_for(std::chrono::microseconds(sim_->params().sensor_period_us));
         applyPendingCommands();
         render();
@@ -379,6 +382,11 @@ int SimRos::run()
       }
       const int32_t seq = out.sensor_frames.back().seq;
       const std::optional<MotorCommand> c = waitForCommand(seq, options_.lockstep_timeout_s);
+      // Time and ground truth of this frame (the world has not moved yet)
+      // only now: /clock wakes every node of the stack, and on 2 cores that
+      // burst delayed the frame -> command chain.
+      publishClock();
+      publishGroundTruth();
       if (c)
         sim_->applyCommand(*c);
       else

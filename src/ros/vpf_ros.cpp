@@ -30,15 +30,17 @@ bool finite(const geometry_msgs::Pose& p)
 }  // namespace
 
 VpfRos::VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), tf_listener_(tf_buffer_, nh), updater_(nh, pnh)
+  : nh_(nh), inline_queue_(nh.getCallbackQueue()), tf_listener_(tf_buffer_, nh), updater_(nh, pnh)
 {
   control::VpfParams params;
+  bool inline_callbacks = true;
   robot_ = RobotConfig::reference();
   loadParams(pnh, [&](config::YamlReader& r) {
     config::YamlReader robot = r.child("robot");
     config::read(robot, robot_);
     config::YamlReader vpf = r.child("vpf");
     config::read(vpf, params, robot_);
+    r.get("inline_callbacks", inline_callbacks);
     r.finish();
   });
   controller_ = std::make_unique<control::VpfController>(params, robot_);
@@ -50,8 +52,17 @@ VpfRos::VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   status_pub_ = nh_.advertise<human_friendly_robot::NavigationStatus>("navigation_status", 10, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("visualization", 2);
   goal_sub_ = nh_.subscribe("move_base_simple/goal", 5, &VpfRos::onGoal, this);
-  odom_sub_ = nh_.subscribe("odom", 20, &VpfRos::onOdom, this, ros::TransportHints().tcpNoDelay());
-  zones_sub_ = nh_.subscribe("human_zones", 10, &VpfRos::onZones, this, ros::TransportHints().tcpNoDelay());
+  // odom and human_zones both inline: each frame's zones then see the
+  // odometry of the motor states the driver sent before that frame.
+  ros::CallbackQueueInterface* queue = inline_callbacks ? &inline_queue_ : nullptr;
+  ros::SubscribeOptions odom = ros::SubscribeOptions::create<nav_msgs::Odometry>(
+      "odom", 20, [this](const nav_msgs::OdometryConstPtr& m) { onOdom(m); }, ros::VoidPtr(), queue);
+  ros::SubscribeOptions zones = ros::SubscribeOptions::create<human_friendly_robot::HumanZones>(
+      "human_zones", 10, [this](const human_friendly_robot::HumanZonesConstPtr& m) { onZones(m); }, ros::VoidPtr(),
+      queue);
+  odom.transport_hints = zones.transport_hints = ros::TransportHints().tcpNoDelay();
+  odom_sub_ = nh_.subscribe(odom);
+  zones_sub_ = nh_.subscribe(zones);
   updater_.setHardwareID("vpf");
   updater_.add("vpf controller", this, &VpfRos::diagnose);
   last_zones_ = ros::SteadyTime::now();
@@ -59,10 +70,29 @@ VpfRos::VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   stale_timer_ = nh_.createSteadyTimer(ros::WallDuration(params.max_input_age_s / 2.0), &VpfRos::onStaleCheck, this);
 }
 
+VpfRos::~VpfRos()
+{
+  // Each waits for a running callback (odom and zones may be in the bridge's thread).
+  zones_sub_.shutdown();
+  odom_sub_.shutdown();
+  goal_sub_.shutdown();
+  stale_timer_.stop();
+}
+
 void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
 {
+  human_friendly_robot::NavigationStatusConstPtr status;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status = acceptGoal(*msg);
+  }
+  status_pub_.publish(status);
+}
+
+human_friendly_robot::NavigationStatusConstPtr VpfRos::acceptGoal(const geometry_msgs::PoseStamped& msg)
+{
   goal_problem_.clear();
-  if (!finite(msg->pose))
+  if (!finite(msg.pose))
   {
     goal_problem_ = "goal refused: NaN or inf in the pose";
   }
@@ -70,7 +100,7 @@ void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
   {
     try
     {
-      geometry_msgs::PoseStamped in = *msg;
+      geometry_msgs::PoseStamped in = msg;
       in.header.stamp = ros::Time(0);  // latest transform: goals are static in the world
       // No timeout: under sim time a wait would block this callback until
       // /clock moves, and the clock may wait for us. A goal that arrives
@@ -79,12 +109,11 @@ void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
       goal_odom_ = Vec2(goal.pose.position.x, goal.pose.position.y);
       ROS_INFO_STREAM("vpf: new goal (" << goal.pose.position.x << ", " << goal.pose.position.y << ") in "
                                         << robot_.odom_frame);
-      publishGoalStatus();
-      return;
+      return goalStatus();
     }
     catch (const tf2::TransformException& e)
     {
-      goal_problem_ = "goal refused: cannot transform from frame '" + msg->header.frame_id + "' to '" +
+      goal_problem_ = "goal refused: cannot transform from frame '" + msg.header.frame_id + "' to '" +
                       robot_.odom_frame + "': " + e.what();
     }
   }
@@ -93,22 +122,23 @@ void VpfRos::onGoal(const geometry_msgs::PoseStampedConstPtr& msg)
   ++refused_goals_;
   goal_odom_ = Vec2(NaN, NaN);
   ROS_ERROR_STREAM("vpf: " << goal_problem_);
-  publishGoalStatus();
+  return goalStatus();
 }
 
-void VpfRos::publishGoalStatus()
+human_friendly_robot::NavigationStatusConstPtr VpfRos::goalStatus() const
 {
   // Immediate feedback on a goal (RViz users, the simulator's start-up
   // handshake); the command itself waits for the next human_zones.
   control::VpfOutput out;
   out.status = goal_problem_.empty() ? control::NavStatus::MOVING : control::NavStatus::STOPPED;
   out.reason = goal_problem_.empty() ? control::StopReason::NONE : control::StopReason::INVALID_GOAL;
-  publishStatus(out, goal_problem_.empty() ? "goal accepted" : goal_problem_);
+  return makeStatus(out, goal_problem_.empty() ? "goal accepted" : goal_problem_);
 }
 
 void VpfRos::onOdom(const nav_msgs::OdometryConstPtr& msg)
 {
   const geometry_msgs::Quaternion& q = msg->pose.pose.orientation;
+  std::lock_guard<std::mutex> lock(mutex_);
   state_.stamp_s = msg->header.stamp.toSec();
   state_.pose.x_m = msg->pose.pose.position.x;
   state_.pose.y_m = msg->pose.pose.position.y;
@@ -120,62 +150,86 @@ void VpfRos::onOdom(const nav_msgs::OdometryConstPtr& msg)
 
 void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
 {
-  last_zones_ = ros::SteadyTime::now();
-  last_zones_stamp_ = ros::Time::now();
-  stale_reported_ = false;
-  control::RobotState state = state_;
-  if (!has_odom_) state.stamp_s = -1e9;  // no odometry yet: the core reports stale input
-  // The controller's clock is the time of the sensor frame these zones come
-  // from: steps are then exactly one frame apart and a lockstep simulation is
-  // deterministic. A stalled pipeline is caught by the steady stale timer.
-  const control::VpfOutput out = controller_->step(state, goal_odom_, fromMsg(*msg), msg->header.stamp.toSec());
-  ++steps_;
-  publish(out, goal_problem_);
+  const bool markers = markers_pub_.getNumSubscribers() > 0;  // not under mutex_: roscpp locks inside
+  Outgoing outgoing;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_zones_ = ros::SteadyTime::now();
+    last_zones_stamp_ = ros::Time::now();
+    stale_reported_ = false;
+    control::RobotState state = state_;
+    if (!has_odom_) state.stamp_s = -1e9;  // no odometry yet: the core reports stale input
+    // The controller's clock is the time of the sensor frame these zones
+    // come from: steps are then exactly one frame apart and a lockstep
+    // simulation is deterministic. A stalled pipeline is caught by the
+    // steady stale timer.
+    const control::VpfOutput out = controller_->step(state, goal_odom_, fromMsg(*msg), msg->header.stamp.toSec());
+    ++steps_;
+    outgoing = makeMessages(out, goal_problem_, markers);
+  }
+  send(outgoing);
 }
 
 void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
 {
-  // Sim time under /use_sim_time (a pausing simulator pauses the zones too),
-  // else the steady clock.
-  const double age_s = ros::Time::isSimTime() ? (ros::Time::now() - last_zones_stamp_).toSec()
-                                              : (ros::SteadyTime::now() - last_zones_).toSec();
-  if (age_s <= controller_->params().max_input_age_s) return;
-  if (!stale_reported_) ++stale_stops_;
-  stale_reported_ = true;
-  control::VpfOutput out;
-  out.status = control::NavStatus::STOPPED;
-  out.reason = control::StopReason::STALE_INPUT;
-  char text[96];
-  std::snprintf(text, sizeof(text), "no human_zones for %.2f s", age_s);
-  // Before the first zones the bridge's own watchdog holds the motors: only
-  // report. Afterwards a zero command makes the stop explicit.
-  if (steps_ == 0)
-    publishStatus(out, text);
-  else
-    publish(out, text);
+  Outgoing outgoing;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Sim time under /use_sim_time (a pausing simulator pauses the zones
+    // too), else the steady clock.
+    const double age_s = ros::Time::isSimTime() ? (ros::Time::now() - last_zones_stamp_).toSec()
+                                                : (ros::SteadyTime::now() - last_zones_).toSec();
+    if (age_s > controller_->params().max_input_age_s)
+    {
+      if (!stale_reported_) ++stale_stops_;
+      stale_reported_ = true;
+      control::VpfOutput out;
+      out.status = control::NavStatus::STOPPED;
+      out.reason = control::StopReason::STALE_INPUT;
+      char text[96];
+      std::snprintf(text, sizeof(text), "no human_zones for %.2f s", age_s);
+      // Before the first zones the bridge's own watchdog holds the motors:
+      // only report. Afterwards a zero command makes the stop explicit.
+      if (steps_ == 0)
+        outgoing.status = makeStatus(out, text);
+      else
+        outgoing = makeMessages(out, text, false);
+    }
+  }
+  send(outgoing);
+  updater_.update();  // here, not per step: it locks mutex_ (diagnose) and publishes
 }
 
-void VpfRos::publish(const control::VpfOutput& out, const std::string& message)
+VpfRos::Outgoing VpfRos::makeMessages(const control::VpfOutput& out, const std::string& message, bool markers)
 {
   last_ = out;
+  Outgoing o;
   auto cmd = boost::make_shared<geometry_msgs::Twist>();
   cmd->linear.x = out.v_m_s;
   cmd->angular.z = out.omega_rad_s;
-  cmd_pub_.publish(boost::shared_ptr<const geometry_msgs::Twist>(cmd));
-  publishStatus(out, message);
-  if (markers_pub_.getNumSubscribers() > 0)
+  o.cmd = cmd;
+  o.status = makeStatus(out, message);
+  if (markers)
   {
     std_msgs::Header header;
     header.stamp = ros::Time::now();
     header.frame_id = robot_.base_frame;
-    auto markers = boost::make_shared<visualization_msgs::MarkerArray>();
-    vpfMarkers(out.terms, header, *markers);
-    markers_pub_.publish(boost::shared_ptr<const visualization_msgs::MarkerArray>(markers));
+    auto array = boost::make_shared<visualization_msgs::MarkerArray>();
+    vpfMarkers(out.terms, header, *array);
+    o.markers = array;
   }
-  updater_.update();
+  return o;
 }
 
-void VpfRos::publishStatus(const control::VpfOutput& out, const std::string& message)
+void VpfRos::send(const Outgoing& o)
+{
+  if (o.cmd) cmd_pub_.publish(o.cmd);
+  if (o.status) status_pub_.publish(o.status);
+  if (o.markers) markers_pub_.publish(o.markers);
+}
+
+human_friendly_robot::NavigationStatusConstPtr VpfRos::makeStatus(const control::VpfOutput& out,
+                                                                  const std::string& message) const
 {
   auto status = boost::make_shared<human_friendly_robot::NavigationStatus>();
   status->header.stamp = ros::Time::now();
@@ -196,12 +250,13 @@ void VpfRos::publishStatus(const control::VpfOutput& out, const std::string& mes
   }
   status->distance_to_goal_m = out.d_goal_m;
   status->speed_cap_m_s = out.speed_cap.max_forward_m_s;
-  status_pub_.publish(boost::shared_ptr<const human_friendly_robot::NavigationStatus>(status));
+  return status;
 }
 
 void VpfRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
 {
   using diagnostic_msgs::DiagnosticStatus;
+  std::lock_guard<std::mutex> lock(mutex_);
   if (last_.status == control::NavStatus::STOPPED)
     status.summary(DiagnosticStatus::WARN, std::string("stopped: ") + control::toString(last_.reason));
   else

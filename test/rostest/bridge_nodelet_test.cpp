@@ -230,10 +230,17 @@ TEST_F(BridgeNodelet, MalformedFramesNeverReachFusionAsData)
 
 TEST_F(BridgeNodelet, CmdVelReachesTheDriverAnsweringTheLastFrame)
 {
-  hw_->clear();
   drive(0.6, 0.2, 0.5);
+  // A cmd_vel (TCP) may overtake the frame sent just before it (LCM): send
+  // one more once the bridge has published the last frame.
+  ASSERT_TRUE(waitFor([&] { return frame_ && frame_->seq == static_cast<uint32_t>(seq_); }, 1.0));
+  hw_->clear();
+  geometry_msgs::Twist t;
+  t.linear.x = 0.2;
+  t.angular.z = 0.5;
+  cmd_pub_.publish(t);
+  ASSERT_TRUE(waitFor([&] { return !hw_->commands().empty(); }, 1.0));
   const auto cmds = hw_->commands();
-  ASSERT_FALSE(cmds.empty());
   const hfr::MotorCommand& c = cmds.back().command;
   EXPECT_TRUE(c.enable);
   EXPECT_EQ(c.sensor_seq, seq_);

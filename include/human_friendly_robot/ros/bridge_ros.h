@@ -8,7 +8,10 @@
 /// seq of the last sensor frame. A steady-clock timer sends zero commands
 /// while a watchdog holds the motors and HEARTBEAT_HOST every second.
 /// Also: static tf base_link -> every sensor, `diagnostics`.
-/// Private parameters: `robot` (config/robot.yaml), `bridge` (config/bridge.yaml).
+/// Private parameters: `robot` (config/robot.yaml), `bridge` (config/bridge.yaml),
+/// `inline_callbacks` (default true: cmd_vel is handled in the thread that
+/// delivers it, see inline_callback_queue.h; within one manager the whole
+/// frame -> command chain then runs in the link thread).
 #pragma once
 
 #include "human_friendly_robot/bridge/bridge_params.h"
@@ -17,6 +20,7 @@
 #include "human_friendly_robot/bridge/motor_commander.h"
 #include "human_friendly_robot/bridge/odometry.h"
 #include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/ros/inline_callback_queue.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <diagnostic_updater/update_functions.h>
@@ -37,7 +41,7 @@ public:
   /// Loads and validates the parameters (logs each problem and throws
   /// config::ConfigError), opens the LCM URL and starts the link thread.
   BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh);
-  /// Stops the link thread before anything it uses goes away.
+  /// Stops cmd_vel and the link thread before anything they use goes away.
   ~BridgeRos();
 
 private:
@@ -55,6 +59,7 @@ private:
   static ros::Time peerStamp(int64_t utime);
 
   ros::NodeHandle nh_;
+  InlineCallbackQueue inline_queue_;  // outlives cmd_sub_
   RobotConfig robot_;
   bridge::BridgeParams params_;
 

@@ -9,17 +9,22 @@
 /// `stale_timeout_s` (no frame for this long -> every zone UNKNOWN, untrusted,
 /// diagnostics ERROR; default 3 frame periods; measured in sim time under
 /// /use_sim_time, else on the wall clock), `frame_period_s` (expected
-/// period, default the paper's 0.05 s).
+/// period, default the paper's 0.05 s), `inline_callbacks` (default true:
+/// fuse in the thread that delivers the frame, see inline_callback_queue.h).
 #pragma once
 
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/evidence/fusion_cycle.h"
+#include "human_friendly_robot/ros/inline_callback_queue.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <human_friendly_robot/HumanZones.h>
 #include <human_friendly_robot/SensorFrame.h>
 #include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace hfr {
@@ -30,14 +35,24 @@ public:
   /// Loads and validates the parameters of @p pnh; logs every problem and
   /// throws config::ConfigError when any is found.
   FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~FusionRos();
 
 private:
+  /// Built under mutex_, published after it is released.
+  struct Outgoing
+  {
+    human_friendly_robot::HumanZonesConstPtr zones;
+    visualization_msgs::MarkerArrayConstPtr markers;
+  };
+
   void onFrame(const human_friendly_robot::SensorFrameConstPtr& msg);
   void onStaleCheck(const ros::WallTimerEvent& event);
-  void publish(const evidence::FusionOutput& out, const std_msgs::Header& header);
+  Outgoing makeMessages(const evidence::FusionOutput& out, const std_msgs::Header& header, bool markers) const;
+  void send(const Outgoing& outgoing);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;
+  InlineCallbackQueue inline_queue_;  // outlives frame_sub_
   RobotConfig robot_;
   std::unique_ptr<evidence::FusionCycle> fusion_;
   double stale_timeout_s_ = 0.15;
@@ -51,7 +66,8 @@ private:
   ros::WallTimer stale_timer_;
   diagnostic_updater::Updater updater_;
 
-  // Counters for diagnostics (callbacks of one nodelet run one at a time).
+  // Frame callbacks may run in the bridge's thread, the timer in a worker.
+  std::mutex mutex_;  // guards fusion_, frame_, out_ and the counters below
   ros::WallTime last_frame_wall_;
   ros::Time last_frame_stamp_;
   bool stale_ = true;

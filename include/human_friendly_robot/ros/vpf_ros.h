@@ -11,20 +11,28 @@
 /// frame's time). navigation_status is also published when a goal is
 /// accepted or refused. A steady-clock timer publishes a zero command and STOPPED(stale input)
 /// when human_zones stop arriving for vpf/max_input_age_s.
+/// Private parameter `inline_callbacks` (default true): run the odom and
+/// human_zones callbacks in the thread that delivers them (see
+/// inline_callback_queue.h).
 #pragma once
 
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/control/vpf_controller.h"
+#include "human_friendly_robot/ros/inline_callback_queue.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
 #include <human_friendly_robot/HumanZones.h>
+#include <human_friendly_robot/NavigationStatus.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -35,23 +43,38 @@ class VpfRos
 public:
   /// Loads and validates the parameters (logs each problem and throws config::ConfigError).
   VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~VpfRos();
 
 private:
+  /// Built under mutex_, published after it is released (any may be null).
+  struct Outgoing
+  {
+    geometry_msgs::TwistConstPtr cmd;
+    human_friendly_robot::NavigationStatusConstPtr status;
+    visualization_msgs::MarkerArrayConstPtr markers;
+  };
+
   void onGoal(const geometry_msgs::PoseStampedConstPtr& msg);
   void onOdom(const nav_msgs::OdometryConstPtr& msg);
   void onZones(const human_friendly_robot::HumanZonesConstPtr& msg);
   void onStaleCheck(const ros::SteadyTimerEvent& event);
-  void publish(const control::VpfOutput& out, const std::string& message);
-  void publishStatus(const control::VpfOutput& out, const std::string& message);
-  void publishGoalStatus();
+  // The helpers below run with mutex_ held.
+  human_friendly_robot::NavigationStatusConstPtr acceptGoal(const geometry_msgs::PoseStamped& msg);
+  human_friendly_robot::NavigationStatusConstPtr goalStatus() const;
+  Outgoing makeMessages(const control::VpfOutput& out, const std::string& message, bool markers);
+  human_friendly_robot::NavigationStatusConstPtr makeStatus(const control::VpfOutput& out,
+                                                            const std::string& message) const;
+  void send(const Outgoing& outgoing);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;
+  InlineCallbackQueue inline_queue_;  // outlives odom_sub_ and zones_sub_
   RobotConfig robot_;
   std::unique_ptr<control::VpfController> controller_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
 
+  std::mutex mutex_;  // odom and zones may arrive in the bridge's thread; guards controller_ and all state below
   std::optional<Vec2> goal_odom_;           // NaN inside when the last goal was refused
   std::string goal_problem_;
   control::RobotState state_;
