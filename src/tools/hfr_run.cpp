@@ -37,6 +37,7 @@
 #include <limits>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -228,9 +229,11 @@ std::string runStack(const std::string& scenario_file, int seed, const std::stri
   char tmpl[] = "/tmp/hfr_run_XXXXXX";
   const std::string dir = mkdtemp(tmpl) ? tmpl : "/tmp";
   const std::string results = dir + "/results.json";
+  // roslaunch starts the simulator in ROS_HOME: relative paths would not resolve there.
   std::string cmd = "\"${HFR_NETNS:-scripts/netns}\" roslaunch human_friendly_robot sim.launch scenario:=" +
-                    scenario_file + " results:=" + results + " seed:=" + std::to_string(seed);
-  if (!render.empty()) cmd += " video:=" + render;
+                    std::filesystem::absolute(scenario_file).string() + " results:=" + results +
+                    " seed:=" + std::to_string(seed);
+  if (!render.empty()) cmd += " video:=" + std::filesystem::absolute(render).string();
   cmd += " > " + dir + "/roslaunch.log 2>&1";
   if (std::getenv("HFR_NETNS") && std::string(std::getenv("HFR_NETNS")) == "1")
     cmd = cmd.substr(cmd.find(' ') + 1);  // already inside the namespace
