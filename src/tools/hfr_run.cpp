@@ -11,7 +11,8 @@
 // (robot pose, human positions), fusion's zone decisions (one letter per zone:
 // F free, O object, H human, U unknown; lower case = no echo in the zone), the
 // echoes that moved (m, see evidence::MotionCue), the nearest human and obstacle, and the command with the
-// controller's case and the governor's speed cap (99 = none) and its cause.
+// controller's case and the governor's speed cap (99 = none) and its cause, and the
+// velocity terms V_a, V_rephuman, V_roth and V_sum in the robot frame ("x y" each).
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -154,8 +155,16 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
     std::snprintf(buf, sizeof(buf), "%s%.3f %.3f", humans.empty() ? "" : " ", h.position_m.x(), h.position_m.y());
     humans += buf;
   }
+  // Velocity terms in the robot frame: V_a, V_rephuman, V_roth, V_sum (eq. 7-11).
+  std::string terms;
+  for (const hfr::Vec2& v : {c.terms.v_a, c.terms.v_rep_human, c.terms.v_rot_human, c.terms.v_sum})
+  {
+    char buf[48];
+    std::snprintf(buf, sizeof(buf), ",%.3f %.3f", v.x(), v.y());
+    terms += buf;
+  }
   out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle) << ',' << cmd
-      << ',' << humans << '\n';
+      << ',' << humans << terms << '\n';
 }
 
 int usage(const char* why)
@@ -315,7 +324,7 @@ int main(int argc, char** argv)
       return 2;
     }
     *trace << "scenario,seed,t_s,x_m,y_m,yaw_rad,zones,moving,human_r_m,human_b_rad,obstacle_r_m,obstacle_b_rad,"
-              "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m\n";
+              "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m,v_a,v_rep_human,v_rot_human,v_sum\n";
   }
   if (!o.summary_only)
     std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",
