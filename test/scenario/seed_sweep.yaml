@@ -1,0 +1,19 @@
+# Each scenario in process over `seeds` seeds (its own seed and the ones
+# after it, as `hfr_run --seeds N`) with the shipped config: the SeedSweep
+# test (test/unit/pipeline/test_seed_sweep.cpp) fails when a scenario passes
+# its expect block for fewer seeds than listed here, or has no entry. The
+# rostest scenario checks run one seed each through the full stack; this
+# shows how much of a pass is the seed. Raise a floor when a change earns it.
+# Measured 2026-12-12.
+seeds: 20
+min_passed:
+  command_loss: 20
+  crossing: 20
+  goal_near_wall: 20
+  head_on_corridor: 0     # not passed: the robot turns round and flees (docs/benchmark.md)
+  heat_decoy: 19
+  pir_miss: 20
+  sensor_dropout: 20
+  standing_person: 0      # not passed: clearance 0.14-0.17 m to a PIR-blind person < 0.30 m
+  two_humans_one_wall: 8  # the paper's scenario
+  u_trap: 8
