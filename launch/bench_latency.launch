@@ -4,7 +4,9 @@
   <arg name="samples" default="10000"/>
   <arg name="results" default=""/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
-  <node pkg="nodelet" type="nodelet" name="hfr_manager" args="manager" required="true" output="screen"/>
+  <arg name="cpu" default="first" doc="run the manager on this CPU (as sim.launch): a number, first, none"/>
+  <node pkg="nodelet" type="nodelet" name="hfr_manager" args="manager" required="true" output="screen"
+        launch-prefix="$(find human_friendly_robot)/scripts/pin_cpu $(arg cpu)"/>
   <include file="$(find human_friendly_robot)/launch/bridge.launch">
     <arg name="manager" value="hfr_manager"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
