@@ -1,10 +1,9 @@
 // The in-process pipeline: the host stack's core objects against the
 // simulator, deterministic for a seed, refusing invalid parameters.
-#include "human_friendly_robot/config/fusion_params_yaml.h"
-#include "human_friendly_robot/config/robot_config_yaml.h"
-#include "human_friendly_robot/config/vpf_params_yaml.h"
 #include "human_friendly_robot/pipeline/inprocess.h"
 #include "human_friendly_robot/sim/simulator.h"
+
+#include "shipped_config.h"
 
 #include <gtest/gtest.h>
 
@@ -12,24 +11,8 @@
 
 namespace {
 
-const std::string ROOT = HFR_SOURCE_DIR;
-
-YAML::Node load(const std::string& file)
-{
-  hfr::config::ReadErrors errors{file, {}};
-  YAML::Node n = hfr::config::loadFile(file, errors);
-  EXPECT_TRUE(errors.empty()) << errors.joined();
-  return n;
-}
-
-hfr::pipeline::PipelineParams shippedParams()
-{
-  hfr::pipeline::PipelineParams p;
-  p.robot = hfr::config::loadRobotConfig(load(ROOT + "/config/robot.yaml"), "robot.yaml");
-  p.fusion = hfr::config::loadFusionParams(load(ROOT + "/config/fusion.yaml"), "fusion.yaml");
-  p.vpf = hfr::config::loadVpfParams(load(ROOT + "/config/vpf.yaml"), "vpf.yaml", p.robot);
-  return p;
-}
+using hfr::test::ROOT;
+using hfr::test::shippedParams;
 
 /// The results JSON without the wall time (the only field that may differ).
 std::string withoutWallTime(const hfr::sim::RunResult& r)

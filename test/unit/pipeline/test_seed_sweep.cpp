@@ -2,10 +2,9 @@
 // pass-count floors of test/scenario/seed_sweep.yaml: a change that makes
 // the robot fail seeds it passed before fails here, not only when it breaks
 // the one seed a rostest scenario check runs.
-#include "human_friendly_robot/config/fusion_params_yaml.h"
-#include "human_friendly_robot/config/robot_config_yaml.h"
-#include "human_friendly_robot/config/vpf_params_yaml.h"
 #include "human_friendly_robot/pipeline/inprocess.h"
+
+#include "shipped_config.h"
 
 #include <gtest/gtest.h>
 
@@ -18,15 +17,7 @@
 
 namespace {
 
-const std::string ROOT = HFR_SOURCE_DIR;
-
-YAML::Node load(const std::string& file)
-{
-  hfr::config::ReadErrors errors{file, {}};
-  YAML::Node n = hfr::config::loadFile(file, errors);
-  EXPECT_TRUE(errors.empty()) << errors.joined();
-  return n;
-}
+using hfr::test::ROOT;
 
 std::vector<std::string> scenarioNames()
 {
@@ -46,11 +37,8 @@ std::vector<std::string> scenarioNames()
 
 TEST(SeedSweep, EveryScenarioPassesAtLeastItsFloorOfSeeds)
 {
-  hfr::pipeline::PipelineParams p;
-  p.robot = hfr::config::loadRobotConfig(load(ROOT + "/config/robot.yaml"), "robot.yaml");
-  p.fusion = hfr::config::loadFusionParams(load(ROOT + "/config/fusion.yaml"), "fusion.yaml");
-  p.vpf = hfr::config::loadVpfParams(load(ROOT + "/config/vpf.yaml"), "vpf.yaml", p.robot);
-  const YAML::Node sweep = load(ROOT + "/test/scenario/seed_sweep.yaml");
+  const hfr::pipeline::PipelineParams p = hfr::test::shippedParams();
+  const YAML::Node sweep = hfr::test::loadYaml(ROOT + "/test/scenario/seed_sweep.yaml");
   const int seeds = sweep["seeds"].as<int>();
   ASSERT_GE(seeds, 1);
   std::map<std::string, int> floors;
