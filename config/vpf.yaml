@@ -49,6 +49,12 @@ vpf:
     # The attraction may not pull toward a detected person faster than the
     # stopping model allows, so near people the human terms set the direction.
     shape_attraction: true
+    # No 0.25 m/s unknown-zone cap while a person is in A0: the robot getting
+    # away from a person was held at that cap by zones fusion could not decide
+    # and was caught (the paper's scenario, 8 -> 16 of 20 seeds). Suites:
+    # success 0.980 -> 0.986 and 0.980 -> 0.978, human contacts 50 (33 runs)
+    # -> 37 (28) and 42 (26) -> 38 (20); see docs/benchmark.md.
+    slow_in_unknown_near_human: false
   stuck:
     # Boundary-following escape (ends on progress toward the goal); a U trap
     # needs more than the default 3 s and 0.25 m/s to get round an arm.

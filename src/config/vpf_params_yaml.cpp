@@ -67,6 +67,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   g.get("slow_in_unknown", p.governor.slow_in_unknown);
   g.get("unknown_speed_m_s", p.governor.unknown_speed_m_s);
   g.get("unknown_half_angle_rad", p.governor.unknown_half_angle_rad);
+  g.get("slow_in_unknown_near_human", p.governor.slow_in_unknown_near_human);
   g.get("shape_attraction", p.governor.shape_attraction);
   g.get("obstacle_stop", p.governor.obstacle_stop);
   g.get("obstacle_margin_m", p.governor.obstacle_margin_m);

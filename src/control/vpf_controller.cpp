@@ -445,7 +445,9 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.
-  out.speed_cap = computeSpeedCap(params_.governor, perception, robot_.radius_m);
+  GovernorParams governor = params_.governor;
+  if (human.valid && !governor.slow_in_unknown_near_human) governor.slow_in_unknown = false;
+  out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
   v = std::min(v, out.speed_cap.max_forward_m_s);
   if (v < 0.0)
   {

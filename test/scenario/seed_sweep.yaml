@@ -10,10 +10,10 @@ min_passed:
   command_loss: 20
   crossing: 20
   goal_near_wall: 20
-  head_on_corridor: 0     # not passed: the robot turns round and flees (docs/benchmark.md)
-  heat_decoy: 19
+  head_on_corridor: 1     # seed 11 only, at 0.202 m clearance: luck, not a pass (docs/benchmark.md)
+  heat_decoy: 20
   pir_miss: 20
   sensor_dropout: 20
   standing_person: 0      # not passed: clearance 0.14-0.17 m to a PIR-blind person < 0.30 m
-  two_humans_one_wall: 8  # the paper's scenario
+  two_humans_one_wall: 16 # the paper's scenario
   u_trap: 8
