@@ -387,6 +387,44 @@ TEST(VpfController, UnknownZoneAheadSlowsTheRobot)
   EXPECT_NEAR(out.v_m_s, VpfParams().governor.unknown_speed_m_s, CMD_TOL);
 }
 
+TEST(VpfController, UnknownZoneCapCanBeLiftedWhileAPersonIsInA0)
+{
+  // A person behind-left in A0, an undecided zone ahead: the robot drives on
+  // at the unknown-zone cap, or without it when slow_in_unknown_near_human is off.
+  hfr::Perception p = eightZones(0.0);
+  p.zones[0].decision = hfr::ZoneClass::UNKNOWN;  // no echo
+  put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.2, 3.0 * PI / 4.0);  // inside the default A0
+  for (const bool near_human : {true, false})
+  {
+    VpfParams params;
+    params.governor.slow_in_unknown_near_human = near_human;
+    VpfController c(params, robot());
+    double t = 0.0;
+    const VpfOutput out = repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 60, t);
+    SCOPED_TRACE(near_human ? "capped near a human" : "not capped near a human");
+    ASSERT_EQ(out.vpf_case, VpfCase::HUMAN);
+    if (near_human)
+    {
+      EXPECT_EQ(out.speed_cap.cause, SpeedLimitCause::UNKNOWN_ZONE);
+      EXPECT_LE(out.v_m_s, params.governor.unknown_speed_m_s + CMD_TOL);
+    }
+    else
+    {
+      EXPECT_NE(out.speed_cap.cause, SpeedLimitCause::UNKNOWN_ZONE);
+      EXPECT_GT(out.v_m_s, params.governor.unknown_speed_m_s + 0.1);
+    }
+  }
+  // Without a person the cap stays whatever the setting.
+  VpfParams params;
+  params.governor.slow_in_unknown_near_human = false;
+  VpfController c(params, robot());
+  hfr::Perception alone = eightZones(0.0);
+  alone.zones[0].decision = hfr::ZoneClass::UNKNOWN;
+  double t = 0.0;
+  EXPECT_EQ(repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), alone, 60, t).speed_cap.cause,
+            SpeedLimitCause::UNKNOWN_ZONE);
+}
+
 TEST(VpfController, StuckTriggersEscapesThenStops)
 {
   // The robot does not move (odometry stays put): no progress toward the goal.
