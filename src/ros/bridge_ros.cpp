@@ -31,7 +31,8 @@ ros::Time BridgeRos::peerStamp(int64_t utime)
   return t;
 }
 
-BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), inline_queue_(nh.getCallbackQueue()), updater_(nh, pnh)
+BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), inline_queue_(nh.getCallbackQueue()), updater_(nh, pnh)
 {
   robot_ = RobotConfig::reference();
   bool inline_callbacks = true;

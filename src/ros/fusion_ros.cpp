@@ -11,7 +11,8 @@
 
 namespace hfr {
 
-FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), inline_queue_(nh.getCallbackQueue()), updater_(nh, pnh)
+FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), inline_queue_(nh.getCallbackQueue()), updater_(nh, pnh)
 {
   bool inline_callbacks = true;
   evidence::FusionParams params;

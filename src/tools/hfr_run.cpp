@@ -163,8 +163,8 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
     std::snprintf(buf, sizeof(buf), ",%.3f %.3f", v.x(), v.y());
     terms += buf;
   }
-  out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle) << ',' << cmd
-      << ',' << humans << terms << '\n';
+  out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle)
+      << ',' << cmd << ',' << humans << terms << '\n';
 }
 
 int usage(const char* why)
