@@ -55,6 +55,12 @@ vpf:
     # success 0.980 -> 0.986 and 0.980 -> 0.978, human contacts 50 (33 runs)
     # -> 37 (28) and 42 (26) -> 38 (20); see docs/benchmark.md.
     slow_in_unknown_near_human: false
+    # Stop 8 cm (default 3 cm) short of anything not decided HUMAN: with 3 cm
+    # the robot crept at ~0.1 m/s into standing people fusion took for
+    # objects (10 of the 37 contacts on the suite, scripts/contact_analysis).
+    # Suites: contacts 37 (28 runs) -> 27 (22) and 38 (20) -> 38 (20),
+    # obstacle contacts 5 -> 3 and 2 -> 0; time within 0.45 m 4.99 -> 5.38 %.
+    obstacle_margin_m: 0.08
   stuck:
     # Boundary-following escape (ends on progress toward the goal); a U trap
     # needs more than the default 3 s and 0.25 m/s to get round an arm.

@@ -15,5 +15,5 @@ min_passed:
   pir_miss: 20
   sensor_dropout: 20
   standing_person: 0      # not passed: clearance 0.14-0.17 m to a PIR-blind person < 0.30 m
-  two_humans_one_wall: 16 # the paper's scenario
+  two_humans_one_wall: 18 # the paper's scenario
   u_trap: 8
