@@ -286,6 +286,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_messages.py --gtest_output=xml:${_py_xml}"
     DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
 
+  # scripts/contact_analysis counts the contacts the simulator counts.
+  set(_ca_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-contact_analysis.xml)
+  catkin_run_tests_target(rosunit contact_analysis rosunit-contact_analysis.xml
+    COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_contact_analysis.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_run --gtest_output=xml:${_ca_xml}"
+    DEPENDENCIES hfr_run)
+
   # Full-stack determinism: the same lockstep run three times, once with the
   # nodelet manager frozen again and again; the results must not differ.
   set(_det_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/stack-lockstep_determinism.xml)
