@@ -8,7 +8,10 @@
 /// /use_sim_time), `ground_truth` (GroundTruth), static tf `map -> odom` (the
 /// robot's start pose), and the scenario's goal on `move_base_simple/goal`
 /// in `map`; subscribes `human_zones` (zone colouring in the video, detection
-/// scoring) and `navigation_status` (start-up handshake).
+/// scoring) and `navigation_status` (start-up handshake only).
+/// In lockstep, `/clock` and `ground_truth` of frame k go out after its
+/// motor command arrived (the world has not moved yet): /clock wakes every
+/// node, and that burst delayed the frame -> command chain.
 ///
 /// Time modes (private param `time_mode`):
 /// * `lockstep`: the simulator advances past sensor frame k only when the
