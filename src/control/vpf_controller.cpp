@@ -86,6 +86,8 @@ VpfController::VpfController(const VpfParams& params, const RobotConfig& robot)
     throw std::invalid_argument(what);
   }
   human_zone_model_ = params_.humanZoneModel(robot_);
+  governor_near_human_ = params_.governor;
+  if (!governor_near_human_.slow_in_unknown_near_human) governor_near_human_.slow_in_unknown = false;
   humans_.reserve(MAX_DETECTIONS);
 }
 
@@ -445,9 +447,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.
-  GovernorParams governor = params_.governor;
-  if (human.valid && !governor.slow_in_unknown_near_human) governor.slow_in_unknown = false;
-  out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
+  out.speed_cap =
+      computeSpeedCap(human.valid ? governor_near_human_ : params_.governor, perception, robot_.radius_m);
   v = std::min(v, out.speed_cap.max_forward_m_s);
   if (v < 0.0)
   {

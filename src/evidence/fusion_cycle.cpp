@@ -293,6 +293,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     copyGeometry(params_.zones[z], r);
     zone_has_echo_[z] = 0;
     zone_moving_[z] = 0;
+    const bool ask_motion = params_.motion.enabled && triggeredPirSees(z, frame);
     for (const SonarFootprint& f : zone_sensors_[z].sonars)
     {
       const SonarReading& s = readings_[f.sonar];
@@ -300,7 +301,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       const Vec2 p = echoPoint(robot_.sonars[f.sonar], s.range_m);
       const double range = p.norm();
       zone_has_echo_[z] = 1;
-      if (!zone_moving_[z] && triggeredPirSees(z, frame) && motion_.moving(static_cast<std::size_t>(f.sonar)))
+      if (ask_motion && !zone_moving_[z] && motion_.moving(static_cast<std::size_t>(f.sonar)))
         zone_moving_[z] = 1;
       if (range < r.range_m)
       {

@@ -130,9 +130,7 @@ bool MotionCue::moving(std::size_t i)
     for (int j = 0; j < params_.arc_samples && all_free; ++j)
     {
       const double a = step * ((j + 1) / 2) * ((j % 2) ? 1.0 : -1.0);
-      const double ca = std::cos(a), sa = std::sin(a);
-      const Vec2 dir(c.dir.x() * ca - c.dir.y() * sa, c.dir.x() * sa + c.dir.y() * ca);
-      all_free = seenFree(c.origin + range_m * dir);
+      all_free = seenFree(c.origin + range_m * Pose2{0.0, 0.0, a}.rotateToParent(c.dir));
     }
     state_[i] = all_free ? MOVING : STILL;
   }

@@ -153,6 +153,8 @@ private:
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;
+  /// params_.governor as it applies while a human is in A0 (slow_in_unknown_near_human).
+  GovernorParams governor_near_human_;
   RobotConfig robot_;
   HumanZoneModel human_zone_model_;
 
