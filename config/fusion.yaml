@@ -7,6 +7,13 @@ fusion:
     mode: discounted_memory       # per_frame = the paper's cycle (BPA reset every frame)
     memory_time_constant_s: 1.0   # carried evidence keeps exp(-dt / tau) of its weight
     stationary_hold_s: 30.0       # a person who stops stays "cautious" this long
+    # A person who walked somewhere and stopped stays HUMAN (ZoneReport::
+    # still_person) while the robot drives round them, in odom (needs
+    # odometry). Measured (docs/benchmark.md): a person who stops in the path
+    # (scenarios/person_stops_in_path.yaml) is passed at >= 0.30 m in 20 of
+    # 20 seeds, 0 without; suite 2024 human contacts 27 -> 25, time near
+    # people 5.38 -> 4.67 %; suite 99 contacts 38 -> 28, success 0.978 -> 0.982.
+    track_still_people: true
   pir:
     reliability: 0.9              # the paper: PIRs miss about 10 % of the time
   decision:

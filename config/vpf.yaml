@@ -4,6 +4,11 @@
 # defaults in code; the overrides below say why they differ.
 vpf:
   human_priority: true            # false = the "VPF without human priority" baseline
+  # A still person (fusion's track_still_people) is an obstacle 0.25 m nearer
+  # than its echo: a wider berth than a wall, without the human terms that
+  # push the robot into corners round people who stand. Measured: the paper's
+  # scenario passes at 18 of 20 seeds, at 0 with -1 (= a HUMAN like others).
+  still_person_margin_m: 0.25
   field:
     goal_radius_m: 0.4            # g_rad, eq. 7
     obstacle_gain: 0.5            # eq. 8

@@ -19,6 +19,7 @@ float64 conflict          # Dempster conflict K of this frame's combination
 float64 range_m           # nearest echo in the zone [m], +inf = none
 float64 bearing_rad       # bearing of that echo [rad]
 uint8 decision            # FREE / OBJECT / HUMAN / UNKNOWN
+bool still_person         # HUMAN because the echo is where a person stopped (silent PIRs)
 
 uint8 FREE=0
 uint8 OBJECT=1

@@ -17,6 +17,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   r.get("goal_reacquire_m", p.goal_reacquire_m);
   r.get("max_input_age_s", p.max_input_age_s);
   r.get("human_priority", p.human_priority);
+  r.get("still_person_margin_m", p.still_person_margin_m);
 
   YamlReader f = r.child("field");
   f.get("goal_radius_m", p.field.goal_radius_m);

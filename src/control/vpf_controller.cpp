@@ -324,7 +324,35 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   for (const ZoneReport& z : perception.zones) perception_ok = perception_ok && zoneValuesValid(z);
   if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
-  return move(out, state, goal, params_.human_priority ? perception : withoutHumans(perception), now_s);
+  if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
+  if (params_.still_person_margin_m >= 0.0) return move(out, state, goal, stillPeopleAsObstacles(perception), now_s);
+  return move(out, state, goal, perception, now_s);
+}
+
+const Perception& VpfController::stillPeopleAsObstacles(const Perception& perception)
+{
+  bool any = false;
+  for (const ZoneReport& z : perception.zones) any = any || (z.still_person && z.decision == ZoneClass::HUMAN);
+  if (!any) return perception;
+  still_people_ = perception;  // reuses the capacity of the previous copy
+  Nearest& human = still_people_.nearest_human;
+  Nearest& obstacle = still_people_.nearest_obstacle;
+  human = Nearest{};
+  for (ZoneReport& z : still_people_.zones)
+  {
+    if (z.decision != ZoneClass::HUMAN || !(z.range_m < INF)) continue;
+    if (z.still_person)
+    {
+      z.decision = ZoneClass::OBJECT;
+      z.range_m = std::max(z.range_m - params_.still_person_margin_m, 0.0);
+      if (!obstacle.valid || z.range_m < obstacle.range_m) obstacle = Nearest{true, z.range_m, z.bearing_rad};
+    }
+    else if (!human.valid || z.range_m < human.range_m)
+    {
+      human = Nearest{true, z.range_m, z.bearing_rad};
+    }
+  }
+  return still_people_;
 }
 
 const Perception& VpfController::withoutHumans(const Perception& perception)

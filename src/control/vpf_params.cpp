@@ -61,6 +61,7 @@ std::vector<std::string> VpfParams::validate() const
   if (!positiveFinite(goal_tolerance_m)) e.push_back("goal_tolerance_m must be > 0 m");
   if (!(std::isfinite(goal_reacquire_m) && goal_reacquire_m >= 0.0)) e.push_back("goal_reacquire_m must be >= 0 m");
   if (!positiveFinite(max_input_age_s)) e.push_back("max_input_age_s must be > 0 s");
+  if (!std::isfinite(still_person_margin_m)) e.push_back("still_person_margin_m must be finite");
   if (positiveFinite(governor.braking_decel_m_s2) && positiveFinite(limits.max_decel_m_s2) &&
       limits.max_decel_m_s2 < governor.braking_decel_m_s2)
     e.push_back("limits.max_decel_m_s2 must be >= governor.braking_decel_m_s2 (the governor relies on that braking)");

@@ -2,13 +2,23 @@
 
 #include "human_friendly_robot/evidence/combination.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
 namespace hfr::evidence {
 
 namespace {
+
+// The free-space grid behind still-person tracking: cells of a body's size
+// at most, over a 30 m square (a robot that leaves it starts a new one).
+constexpr double FREE_SPACE_CELL_M = 0.2;
+constexpr double FREE_SPACE_HALF_SIZE_M = 15.0;
+// "Arrived" is asked this far behind an echo: inside a body (0.5 m deep), but
+// beyond the free-space cells that straddle a wall's surface.
+constexpr double STILL_PERSON_DEPTH_M = 0.3;
 
 std::vector<ZoneSensors> buildSensors(const FusionParams& params, const RobotConfig& robot)
 {
@@ -73,6 +83,14 @@ double conflictReliability(double conflict, double threshold)
 
 }  // namespace
 
+double FusionCycle::arcDistance(const EchoArc& a, const EchoArc& b)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : a)
+    for (const Vec2& q : b) best = std::min(best, (p - q).squaredNorm());
+  return std::sqrt(best);
+}
+
 std::vector<std::string> FrameDiagnostics::describe() const
 {
   std::vector<std::string> s;
@@ -105,10 +123,25 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   readings_.resize(robot_.sonars.size());
   pir_ok_.resize(robot_.pirs.size());
   zone_has_echo_.resize(params_.zones.size());
+  zone_echo_sonar_.resize(params_.zones.size());
+  zone_echo_range_m_.resize(params_.zones.size());
+  zone_arc_.resize(params_.zones.size());
   pir_explained_.resize(robot_.pirs.size());
   zone_moving_.resize(params_.zones.size());
   pir_sees_moving_.resize(robot_.pirs.size());
   sources_.reserve(robot_.sonars.size() + robot_.pirs.size());
+  anchors_.reserve(params_.zones.size());
+  arc_dirs_.resize(robot_.sonars.size());
+  for (std::size_t i = 0; i < robot_.sonars.size(); ++i)
+    for (int k = 0; k < ARC_POINTS; ++k)
+    {
+      const SonarConfig& c = robot_.sonars[i];
+      const double a = c.yaw_rad + 0.5 * c.fov_rad * (2.0 * k / (ARC_POINTS - 1) - 1.0);
+      arc_dirs_[i][static_cast<std::size_t>(k)] = Vec2(std::cos(a), std::sin(a));
+    }
+  if (params_.temporal.track_still_people)
+    free_space_.emplace(FREE_SPACE_CELL_M, FREE_SPACE_HALF_SIZE_M, STILL_PERSON_DEPTH_M,
+                        params_.temporal.still_person_seen_free_s, robot_.sonars);
 }
 
 std::vector<std::string> FusionCycle::problems(const FusionParams& params, const RobotConfig& robot)
@@ -131,6 +164,8 @@ void FusionCycle::reset()
 {
   for (ZoneMemory& m : memory_) m = ZoneMemory{};
   motion_.clear();
+  anchors_.clear();
+  if (free_space_) free_space_->clear();
   has_last_stamp_ = false;
   last_stamp_s_ = 0.0;
 }
@@ -192,6 +227,87 @@ void FusionCycle::updateMoved(std::size_t zone, double stamp_s, double range_m)
   {
     mem.moved = false;
   }
+}
+
+void FusionCycle::updateAnchors(const SensorFrame& frame)
+{
+  const TemporalParams& t = params_.temporal;
+  const Vec2 robot_m = frame.odom_pose.position();
+  std::size_t kept = 0;
+  for (const StillAnchor& old : anchors_)
+  {
+    if (frame.stamp_s - old.last_human_s > t.stationary_hold_s) continue;
+    StillAnchor a = old;
+    // Near the robot a body always meets some sonar's cone: no echo at the
+    // anchor there means the person left.
+    double range_m = HUGE_VAL;
+    for (const Vec2& p : a.arc) range_m = std::min(range_m, (p - robot_m).norm());
+    if (a.matched) a.unmatched_frames = 0;
+    else if (range_m <= t.still_person_release_range_m) ++a.unmatched_frames;
+    a.matched = false;
+    if (a.unmatched_frames < t.still_person_release_frames) anchors_[kept++] = a;
+  }
+  anchors_.resize(kept);
+}
+
+FusionCycle::EchoArc FusionCycle::echoArc(int sonar, double range_m, const Pose2& odom_pose) const
+{
+  const SonarConfig& c = robot_.sonars[static_cast<std::size_t>(sonar)];
+  const EchoArc& dirs = arc_dirs_[static_cast<std::size_t>(sonar)];
+  const Vec2 t(odom_pose.x_m, odom_pose.y_m);
+  EchoArc arc;
+  for (std::size_t k = 0; k < dirs.size(); ++k)
+  {
+    const Vec2 p(c.x_m + range_m * dirs[k].x(), c.y_m + range_m * dirs[k].y());
+    arc[k] = t + Vec2(odom_cos_ * p.x() - odom_sin_ * p.y(), odom_sin_ * p.x() + odom_cos_ * p.y());
+  }
+  return arc;
+}
+
+FusionCycle::StillAnchor* FusionCycle::anchorNear(const EchoArc& arc)
+{
+  StillAnchor* best = nullptr;
+  double best_m = params_.temporal.still_person_radius_m;
+  for (StillAnchor& a : anchors_)
+  {
+    const double d = arcDistance(a.arc, arc);
+    if (d <= best_m)
+    {
+      best = &a;
+      best_m = d;
+    }
+  }
+  return best;
+}
+
+void FusionCycle::recordAnchor(const EchoArc& arc, double stamp_s)
+{
+  StillAnchor* a = anchorNear(arc);
+  if (!a)
+  {
+    if (anchors_.size() < params_.zones.size())
+    {
+      anchors_.push_back(StillAnchor{});
+      a = &anchors_.back();
+    }
+    else
+    {
+      a = &anchors_.front();
+      for (StillAnchor& b : anchors_)
+        if (b.last_human_s < a->last_human_s) a = &b;
+    }
+  }
+  a->arc = arc;
+  a->last_human_s = stamp_s;
+  a->unmatched_frames = 0;
+  a->matched = true;
+}
+
+bool FusionCycle::arrived(const EchoArc& arc, double stamp_s) const
+{
+  for (const Vec2& p : arc)
+    if (!(free_space_->lastFree(p) >= stamp_s - params_.temporal.still_person_seen_free_s)) return false;
+  return true;
 }
 
 bool FusionCycle::triggeredPirSees(std::size_t zone, const SensorFrame& frame) const
@@ -276,6 +392,12 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     if (readings_[i].kind == SonarReadingKind::FAULT) diag.sonar_fault_mask |= 1u << i;
   }
   motion_.update(frame.stamp_s, frame.odom_valid, frame.odom_pose, readings_);
+  const bool track_still = temporal && params_.temporal.track_still_people && frame.odom_valid;
+  if (track_still)
+  {
+    odom_cos_ = std::cos(frame.odom_pose.yaw_rad);
+    odom_sin_ = std::sin(frame.odom_pose.yaw_rad);
+  }
   // Step 2: read the PIRs.
   for (std::size_t j = 0; j < n_pirs; ++j)
   {
@@ -292,6 +414,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     r = ZoneReport{};
     copyGeometry(params_.zones[z], r);
     zone_has_echo_[z] = 0;
+    zone_echo_sonar_[z] = -1;
     zone_moving_[z] = 0;
     const bool ask_motion = params_.motion.enabled && triggeredPirSees(z, frame);
     for (const SonarFootprint& f : zone_sensors_[z].sonars)
@@ -305,11 +428,15 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
         zone_moving_[z] = 1;
       if (range < r.range_m)
       {
+        zone_echo_sonar_[z] = f.sonar;
+        zone_echo_range_m_[z] = s.range_m;
         r.range_m = range;
         r.bearing_rad = std::atan2(p.y(), p.x());
       }
     }
     updateMoved(z, frame.stamp_s, r.range_m);
+    if (track_still && zone_echo_sonar_[z] >= 0)
+      zone_arc_[z] = echoArc(zone_echo_sonar_[z], zone_echo_range_m_[z], frame.odom_pose);
     if (zone_has_echo_[z])
       for (const PirFootprint& f : zone_sensors_[z].pirs)
       {
@@ -345,6 +472,19 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       if (hold) mem.hold_range_m = report.range_m;  // follow a person who shifts slowly
       else mem.hold = false;
     }
+    // The same for a person who stopped and whom the robot's motion carried
+    // into another zone or range: the echo is still at their anchor. Only
+    // something that arrived (its place was seen free) can be such a person;
+    // a wall near an anchor cannot.
+    const bool echo = zone_echo_sonar_[z] >= 0;
+    const bool arrived_here =
+        track_still && echo &&
+        arrived(echoArc(zone_echo_sonar_[z], zone_echo_range_m_[z] + STILL_PERSON_DEPTH_M, frame.odom_pose),
+                frame.stamp_s);
+    StillAnchor* const anchor = arrived_here ? anchorNear(zone_arc_[z]) : nullptr;
+    const bool still = anchor != nullptr;
+    if (anchor) anchor->matched = true;
+    hold = hold || still;
     ze.stationary_hold = hold;
     ze.moving_echo = zone_moving_[z] != 0;
 
@@ -396,10 +536,20 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
 
     // Steps 4 and 5: probability of a human and the decision.
     fillBelief(ze.mass, ze.frame_conflict, report);
-    report.decision = decide(ze);
+    const ZoneClass evidence_decision = decide(ze);
+    report.decision = evidence_decision;
+    if (still && evidence_decision != ZoneClass::HUMAN && evidence_decision != ZoneClass::FREE && ze.trusted &&
+        ze.frame_conflict < params_.decision.conflict_threshold)
+    {
+      report.decision = ZoneClass::HUMAN;
+      report.still_person = true;
+    }
+    if (arrived_here && evidence_decision == ZoneClass::HUMAN)
+      recordAnchor(zone_arc_[z], frame.stamp_s);
     if (!ze.trusted) ++diag.untrusted_zones;
 
-    if (temporal && report.decision == ZoneClass::HUMAN && std::isfinite(report.range_m) &&
+    // The holds run from evidence, not from their own decisions.
+    if (temporal && evidence_decision == ZoneClass::HUMAN && std::isfinite(report.range_m) &&
         params_.temporal.stationary_hold_s > 0.0)
     {
       mem.hold = true;
@@ -414,6 +564,11 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       keepNearest(report, params_.zones[z], out.perception.nearest_obstacle);
   }
 
+  if (track_still)
+  {
+    updateAnchors(frame);
+    free_space_->mark(frame.odom_pose, readings_, frame.stamp_s);
+  }
   out.perception.trusted = diag.untrusted_zones <= params_.max_untrusted_zones;
 }
 

@@ -77,6 +77,13 @@ std::vector<std::string> FusionParams::validate() const
     e.push_back("temporal.stationary_hold_s must be finite and >= 0");
   if (!(std::isfinite(temporal.hold_range_tolerance_m) && temporal.hold_range_tolerance_m > 0.0))
     e.push_back("temporal.hold_range_tolerance_m must be finite and > 0");
+  if (!(std::isfinite(temporal.still_person_radius_m) && temporal.still_person_radius_m > 0.0))
+    e.push_back("temporal.still_person_radius_m must be finite and > 0");
+  if (!(std::isfinite(temporal.still_person_seen_free_s) && temporal.still_person_seen_free_s > 0.0))
+    e.push_back("temporal.still_person_seen_free_s must be finite and > 0");
+  if (!(std::isfinite(temporal.still_person_release_range_m) && temporal.still_person_release_range_m > 0.0))
+    e.push_back("temporal.still_person_release_range_m must be finite and > 0");
+  if (temporal.still_person_release_frames < 1) e.push_back("temporal.still_person_release_frames must be >= 1");
 
   if (max_untrusted_zones < 0) e.push_back("max_untrusted_zones must be >= 0");
   return e;

@@ -64,6 +64,33 @@ std::vector<SensorFrame> makeFrames(std::mt19937& rng)
   return frames;
 }
 
+/// Median and p99 of fuse() over @p samples frames, after a warm-up that
+/// sizes the output and the caches. With @p moving the frames carry odometry
+/// of a robot driving at 0.5 m/s on a wide circle (what still-person tracking
+/// needs).
+Stats timeCycles(const FusionParams& params, std::vector<SensorFrame>& frames, int samples, bool moving,
+                 double& sink)
+{
+  FusionCycle cycle(params, hfr::RobotConfig::reference());
+  FusionOutput out;
+  constexpr int WARMUP = 2000;
+  std::vector<double> ns(samples);
+  for (int i = 0; i < WARMUP + samples; ++i)
+  {
+    SensorFrame& f = frames[i % FRAME_VARIANTS];
+    f.stamp_s = i * PERIOD_S;
+    f.odom_valid = moving;
+    const double yaw = 0.05 * f.stamp_s;  // 10 m radius at 0.5 m/s
+    f.odom_pose = hfr::Pose2{10.0 * std::sin(yaw), 10.0 * (1.0 - std::cos(yaw)), yaw};
+    const auto start = Clock::now();
+    cycle.fuse(f, out);
+    const auto stop = Clock::now();
+    if (i >= WARMUP) ns[i - WARMUP] = std::chrono::duration<double, std::nano>(stop - start).count();
+    sink += out.perception.zones[i % 8].p_human;
+  }
+  return summarise(ns);
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -71,30 +98,12 @@ int main(int argc, char** argv)
   const int samples = argc > 1 ? std::max(100, std::atoi(argv[1])) : 20000;
   std::mt19937 rng(12345);
   std::vector<SensorFrame> frames = makeFrames(rng);
-  FusionCycle cycle(FusionParams{}, hfr::RobotConfig::reference());
-  FusionOutput out;
-
-  // Warm-up: sizes the output vectors and the caches.
-  double t_s = 0.0;
-  for (int i = 0; i < 2000; ++i, t_s += PERIOD_S)
-  {
-    SensorFrame& f = frames[i % FRAME_VARIANTS];
-    f.stamp_s = t_s;
-    cycle.fuse(f, out);
-  }
-
-  std::vector<double> cycle_ns(samples);
   double sink = 0.0;
-  for (int i = 0; i < samples; ++i, t_s += PERIOD_S)
-  {
-    SensorFrame& f = frames[i % FRAME_VARIANTS];
-    f.stamp_s = t_s;
-    const auto start = Clock::now();
-    cycle.fuse(f, out);
-    const auto stop = Clock::now();
-    cycle_ns[i] = std::chrono::duration<double, std::nano>(stop - start).count();
-    sink += out.perception.zones[i % 8].p_human;
-  }
+  const FusionParams params;
+  const Stats c = timeCycles(params, frames, samples, false, sink);
+  FusionParams tracking = params;
+  tracking.temporal.track_still_people = true;
+  const Stats ct = timeCycles(tracking, frames, samples, true, sink);
 
   // Two sonar/PIR-like sources, varied so the compiler cannot fold them.
   std::vector<MassFunction> a(COMBINE_BATCH), b(COMBINE_BATCH);
@@ -113,14 +122,15 @@ int main(int argc, char** argv)
     combine_ns[i] = std::chrono::duration<double, std::nano>(stop - start).count() / COMBINE_BATCH;
   }
 
-  const Stats c = summarise(cycle_ns);
   const Stats d = summarise(combine_ns);
   std::printf("bench_fusion: %d samples\n", samples);
   std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s): median %.0f ns, p99 %.0f ns  [target median <= %.0f ns: %s]\n",
-              hfr::evidence::toString(cycle.params().temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS,
+              hfr::evidence::toString(params.temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS,
               c.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
+  std::printf("the same with still-person tracking (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
+              ct.median_ns, ct.p99_ns, ct.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
   std::printf("two-source Dempster combination (mean of %d per sample): median %.1f ns, p99 %.1f ns\n",
               COMBINE_BATCH, d.median_ns, d.p99_ns);
   std::printf("(checksum %.3f)\n", sink);
-  return c.median_ns <= TARGET_CYCLE_NS ? 0 : 1;
+  return c.median_ns <= TARGET_CYCLE_NS && ct.median_ns <= TARGET_CYCLE_NS ? 0 : 1;
 }

@@ -12,8 +12,9 @@ min_passed:
   goal_near_wall: 20
   head_on_corridor: 1     # seed 11 only, at 0.202 m clearance: luck, not a pass (docs/benchmark.md)
   heat_decoy: 20
+  person_stops_in_path: 20 # 0 without fusion's still-person memory
   pir_miss: 20
   sensor_dropout: 20
-  standing_person: 0      # not passed: clearance 0.14-0.17 m to a PIR-blind person < 0.30 m
+  standing_person: 0      # not passed: a person who never moved is an object to sonar and PIR (0.14-0.17 m < 0.30 m)
   two_humans_one_wall: 18 # the paper's scenario
   u_trap: 8

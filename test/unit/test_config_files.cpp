@@ -71,3 +71,15 @@ TEST(ConfigFiles, BridgeYamlLoads)
   EXPECT_TRUE(errors.empty()) << errors.joined();
   EXPECT_NE(p.lcm_url.find("ttl=0"), std::string::npos);
 }
+
+TEST(ConfigFiles, StillPeopleAreTrackedAndKeptClearOfAsObstacles)
+{
+  // The two belong together: fusion's still-person memory with the human
+  // terms round people who stand put the paper's scenario at 0 of 20 seeds
+  // (config/vpf.yaml), with the obstacle margin at 18.
+  const hfr::evidence::FusionParams f = hfr::config::loadFusionParams(load("fusion.yaml"), "fusion.yaml");
+  const hfr::control::VpfParams v =
+      hfr::config::loadVpfParams(load("vpf.yaml"), "vpf.yaml", hfr::RobotConfig::reference());
+  EXPECT_TRUE(f.temporal.track_still_people);
+  EXPECT_GE(v.still_person_margin_m, 0.0);
+}

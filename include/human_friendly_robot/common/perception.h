@@ -34,6 +34,9 @@ struct ZoneReport
   double plausibility_human = 0.0;///< Pl({human})
   double conflict = 0.0;          ///< Dempster conflict K of this frame's combination [0, 1]
   ZoneClass decision = ZoneClass::UNKNOWN;
+  /// HUMAN because the echo is where a person stopped (fusion's still-person
+  /// memory), not because of this frame's evidence.
+  bool still_person = false;
 };
 
 /// Range and bearing of the nearest thing of one kind, in base_link.

@@ -136,6 +136,9 @@ private:
                  double now_s);
   /// @p perception with every HUMAN zone (and the nearest human) turned into an obstacle.
   const Perception& withoutHumans(const Perception& perception);
+  /// @p perception with every still-person zone an OBJECT still_person_margin_m
+  /// nearer (itself when there is none); nearest human and obstacle follow.
+  const Perception& stillPeopleAsObstacles(const Perception& perception);
   /// Factor of V_roth for a person at @p bearing_rad (FieldParams::human_rotation_ahead_only).
   double rotationAheadWeight(double bearing_rad) const;
   /// @p perception seen from the rear (bearings and zones turned by pi), so
@@ -180,6 +183,7 @@ private:
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
   Perception no_humans_;           ///< perception with HUMAN turned into OBJECT (human_priority false)
   Perception mirrored_;            ///< perception turned by pi (reverse caps)
+  Perception still_people_;        ///< perception with still people as nearer obstacles
 
 };
 

@@ -70,6 +70,13 @@ struct VpfParams
   /// is no human zone A0, no human terms (all repulsion uses the obstacle gain)
   /// and no human-specific governor cap or attraction shaping.
   bool human_priority = true;
+  /// A zone HUMAN only through fusion's still-person memory
+  /// (ZoneReport::still_person) is an OBJECT this much nearer than its echo
+  /// [m], for the whole controller (eq. 11 and the governor): the robot keeps
+  /// a wider berth than from a wall, but the human terms, made for a person
+  /// who may walk at it, do not push it into walls and corners round someone
+  /// who stands. Negative: a HUMAN zone like any other. Must be finite.
+  double still_person_margin_m = 0.25;
   /// Goal reached when d_goal (eq. 6) is at most this [m]. Not the paper's
   /// g_rad, which shapes eq. 7: stopping 0.4 m short of every goal is not useful.
   double goal_tolerance_m = 0.10;

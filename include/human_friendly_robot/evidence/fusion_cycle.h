@@ -5,13 +5,16 @@
 
 #include "human_friendly_robot/common/perception.h"
 #include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/evidence/free_space.h"
 #include "human_friendly_robot/evidence/fusion_params.h"
 #include "human_friendly_robot/evidence/mass_function.h"
 #include "human_friendly_robot/evidence/motion_cue.h"
 #include "human_friendly_robot/evidence/sensor_frame.h"
 #include "human_friendly_robot/evidence/sensor_model.h"
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -138,7 +141,34 @@ private:
     double moved_s = 0.0;          ///< when [s]
   };
 
+  /// Where an echo may have come from: points across its beam's arc, in odom [m].
+  static constexpr int ARC_POINTS = 5;
+  using EchoArc = std::array<Vec2, ARC_POINTS>;
+
+  /// Where a person was last decided HUMAN (TemporalParams::track_still_people).
+  struct StillAnchor
+  {
+    EchoArc arc;                ///< the zone's nearest echo then
+    double last_human_s = 0.0;  ///< last HUMAN decision from evidence near here [s]
+    int unmatched_frames = 0;   ///< consecutive frames without an echo at it, near the robot
+    bool matched = false;       ///< an echo of this frame is at it
+  };
+
   void rejectFrame(FusionOutput& out) const;
+  /// Drops anchors that are too old or that lost their echo near the robot.
+  void updateAnchors(const SensorFrame& frame);
+  /// The arc of sonar @p sonar's echo at @p range_m, base_link at @p odom_pose
+  /// (whose yaw's cos and sin fuse() keeps in odom_cos_ / odom_sin_).
+  EchoArc echoArc(int sonar, double range_m, const Pose2& odom_pose) const;
+  /// The anchor whose arc comes within still_person_radius_m of @p arc, or nullptr.
+  StillAnchor* anchorNear(const EchoArc& arc);
+  /// Every point of @p arc was seen free within still_person_seen_free_s
+  /// before @p stamp_s: the echo is something that arrived, not a wall.
+  bool arrived(const EchoArc& arc, double stamp_s) const;
+  /// Smallest distance between points of @p a and @p b [m].
+  static double arcDistance(const EchoArc& a, const EchoArc& b);
+  /// Moves the anchor near @p arc there, or adds one (replacing the oldest when full).
+  void recordAnchor(const EchoArc& arc, double stamp_s);
   ZoneClass decide(const ZoneEvidence& z) const;
   /// Extends this frame's zone_moving_[zone] by the zone's recent motion
   /// (MotionCueParams::hold_s) and records it.
@@ -151,6 +181,8 @@ private:
   std::vector<ZoneSensors> zone_sensors_;
   std::vector<ZoneMemory> memory_;
   MotionCue motion_;
+  std::vector<StillAnchor> anchors_;  ///< at most one per zone
+  std::optional<FreeSpaceMemory> free_space_;  ///< set when track_still_people
   bool has_last_stamp_ = false;
   double last_stamp_s_ = 0.0;
 
@@ -158,6 +190,11 @@ private:
   std::vector<SonarReading> readings_;
   std::vector<uint8_t> pir_ok_;
   std::vector<uint8_t> zone_has_echo_;
+  std::vector<int> zone_echo_sonar_;        ///< sonar of the zone's nearest echo, -1 = none
+  std::vector<double> zone_echo_range_m_;  ///< that echo's range from the sonar [m]
+  std::vector<EchoArc> zone_arc_;          ///< that echo's arc in odom (track_still_people only)
+  std::vector<EchoArc> arc_dirs_;          ///< per sonar, the arc's directions in its cone (unit, base_link)
+  double odom_cos_ = 1.0, odom_sin_ = 0.0; ///< this frame's odom yaw, for echoArc
   std::vector<uint8_t> pir_explained_;
   std::vector<uint8_t> zone_moving_;
   std::vector<uint8_t> pir_sees_moving_;

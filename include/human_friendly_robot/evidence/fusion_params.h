@@ -63,6 +63,35 @@ struct TemporalParams
   /// How far the held echo may move between frames and still be the same
   /// person [m], > 0 (a person shifting weight moves ~0.1 m).
   double hold_range_tolerance_m = 0.3;
+  /// Still-person memory, in odom (needs SensorFrame::odom_valid; the zone
+  /// hold above loses a person as soon as the robot's own motion carries them
+  /// into another zone or range). A zone decided HUMAN whose echo "arrived"
+  /// (every point where it could be, a little behind the echo, was seen free
+  /// within still_person_seen_free_s) leaves an anchor: that echo's arc. While
+  /// stationary_hold_s has not passed since the last such decision, a zone
+  /// whose echo arrived and comes within still_person_radius_m of an anchor
+  /// ignores its silent PIRs and is decided HUMAN with
+  /// ZoneReport::still_person set, although its sensors only say "occupied".
+  /// "Arrived" keeps walls out: a PIR's evidence also reaches the walls in its
+  /// view, but a wall's place was never seen free. Off by default;
+  /// config/fusion.yaml turns it on (measured there and in docs/benchmark.md).
+  bool track_still_people = false;
+  /// An echo arc this close to an anchor's is the same still person [m], > 0:
+  /// the body's near surface shifts by up to a radius (0.25 m) as the robot
+  /// goes round them.
+  double still_person_radius_m = 0.5;
+  /// An anchor within still_person_release_range_m [m] (> 0) of the robot
+  /// that no echo meets for still_person_release_frames consecutive frames
+  /// (>= 1) is dropped: the person left. Within 1.5 m every body meets one of
+  /// the reference robot's cones (30 deg wide, 45 deg apart); 10 frames
+  /// (0.5 s) outlast echoes missed now and then.
+  double still_person_release_range_m = 1.5;
+  int still_person_release_frames = 10;
+  /// How recently a place must have been seen free for an echo there to have
+  /// arrived [s], > 0; also how long an echo keeps its cells from being
+  /// marked free by a later beam without echo (a lost echo is no proof that
+  /// a wall went away). Matches stationary_hold_s.
+  double still_person_seen_free_s = 30.0;
 };
 
 /// Thresholds of the decision (paper step 5). Belief of a set A is Bel(A).

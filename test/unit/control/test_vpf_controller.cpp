@@ -640,3 +640,46 @@ TEST(VpfController, RotationAroundAPersonOnlyForPeopleAheadWhenAsked)
     EXPECT_NEAR((ob.terms.v_rep_human - oa.terms.v_rep_human).norm(), 0.0, EQ_TOL);  // repulsion unchanged
   }
 }
+
+TEST(VpfController, AStillPersonIsAnObstacleWithAWiderBerth)
+{
+  // A zone fusion decided HUMAN only from its still-person memory, ahead-left:
+  // an obstacle still_person_margin_m nearer (eq. 11's obstacle case and the
+  // governor's obstacle cap), or with a negative margin a HUMAN like any
+  // other. A HUMAN zone from evidence is a HUMAN whatever the margin.
+  const double clearance = 0.6, bearing = 0.3;
+  for (const bool still : {true, false})
+    for (const double margin : {0.25, -1.0})
+    {
+      VpfParams params;
+      params.still_person_margin_m = margin;
+      VpfController c(params, robot());
+      hfr::Perception p = eightZones(0.0);
+      put(p, hfr::ZoneClass::HUMAN, robot().radius_m + clearance, bearing);
+      for (hfr::ZoneReport& z : p.zones) z.still_person = still && z.decision == hfr::ZoneClass::HUMAN;
+      double t = 0.0;
+      const VpfOutput out = repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 40, t);
+      SCOPED_TRACE(std::string(still ? "still person" : "person") + ", margin " + std::to_string(margin));
+      if (still && margin >= 0.0)
+      {
+        EXPECT_EQ(out.vpf_case, VpfCase::OBSTACLE);
+        EXPECT_NEAR(out.obstacle_clearance_m, clearance - margin, EQ_TOL);
+        EXPECT_EQ(out.human_clearance_m, INF);
+        EXPECT_NE(out.speed_cap.cause, SpeedLimitCause::HUMAN_SEPARATION);
+      }
+      else
+      {
+        EXPECT_EQ(out.vpf_case, VpfCase::HUMAN);
+        EXPECT_NEAR(out.human_clearance_m, clearance, EQ_TOL);
+      }
+    }
+}
+
+TEST(VpfController, StillPersonMarginMustBeFinite)
+{
+  VpfParams params;
+  params.still_person_margin_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(params.validate().empty());
+  params.still_person_margin_m = -1.0;  // negative is the documented "treat as HUMAN"
+  EXPECT_TRUE(params.validate().empty());
+}

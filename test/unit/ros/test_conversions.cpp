@@ -90,6 +90,7 @@ TEST(Conversions, PerceptionRoundTripThroughHumanZones)
   z.bearing_rad = 0.1;
   z.p_human = 0.8;
   z.decision = hfr::ZoneClass::HUMAN;
+  z.still_person = true;
   p.zones = {z, hfr::ZoneReport{}};
   p.nearest_human = {true, 1.1, 0.1};
   out.zones.resize(2);
@@ -106,6 +107,8 @@ TEST(Conversions, PerceptionRoundTripThroughHumanZones)
   ASSERT_EQ(back.zones.size(), 2u);
   EXPECT_EQ(back.zones[0].decision, hfr::ZoneClass::HUMAN);
   EXPECT_EQ(back.zones[1].decision, hfr::ZoneClass::UNKNOWN);
+  EXPECT_TRUE(back.zones[0].still_person);
+  EXPECT_FALSE(back.zones[1].still_person);
   EXPECT_NEAR(back.zones[0].range_m, 1.1, FLOAT_TOLERANCE);
   EXPECT_NEAR(back.zones[0].p_human, 0.8, FLOAT_TOLERANCE);
   EXPECT_TRUE(std::isinf(back.zones[1].range_m));
