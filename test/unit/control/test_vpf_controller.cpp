@@ -647,9 +647,9 @@ TEST(VpfController, AStillPersonIsAnObstacleWithAWiderBerth)
   // an obstacle still_person_margin_m nearer (eq. 11's obstacle case and the
   // governor's obstacle cap), or with a negative margin a HUMAN like any
   // other. A HUMAN zone from evidence is a HUMAN whatever the margin.
-  const double clearance = 0.6, bearing = 0.3;
+  const double clearance = 0.2, bearing = 0.3;  // inside the default A0
   for (const bool still : {true, false})
-    for (const double margin : {0.25, -1.0})
+    for (const double margin : {0.1, -1.0})
     {
       VpfParams params;
       params.still_person_margin_m = margin;
