@@ -13,6 +13,7 @@
   <arg name="seed" default="-1" doc=">= 0 replaces the scenario's seed"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="robot_config" default="$(find human_friendly_robot)/config/robot.yaml"/>
+  <arg name="bridge_config" default="$(find human_friendly_robot)/config/bridge.yaml"/>
   <arg name="fusion_config" default="$(find human_friendly_robot)/config/fusion.yaml"/>
   <arg name="vpf_config" default="$(find human_friendly_robot)/config/vpf.yaml"/>
   <arg name="inline_callbacks" default="true" doc="see robot.launch"/>
@@ -27,6 +28,7 @@
   <include file="$(find human_friendly_robot)/launch/robot.launch">
     <arg name="lcm_url" value="$(arg lcm_url)"/>
     <arg name="robot_config" value="$(arg robot_config)"/>
+    <arg name="bridge_config" value="$(arg bridge_config)"/>
     <arg name="fusion_config" value="$(arg fusion_config)"/>
     <arg name="vpf_config" value="$(arg vpf_config)"/>
     <arg name="inline_callbacks" value="$(arg inline_callbacks)"/>

@@ -233,7 +233,8 @@ std::string readFile(const std::string& path)
 
 /// Full stack: roslaunch sim.launch in the private network namespace; the
 /// simulator writes the results JSON. Needs the workspace sourced.
-std::string runStack(const std::string& scenario_file, int seed, const std::string& render, std::string& error)
+std::string runStack(const std::string& scenario_file, int seed, const std::string& render,
+                     const std::string& config_dir, std::string& error)
 {
   char tmpl[] = "/tmp/hfr_run_XXXXXX";
   const std::string dir = mkdtemp(tmpl) ? tmpl : "/tmp";
@@ -242,6 +243,10 @@ std::string runStack(const std::string& scenario_file, int seed, const std::stri
   std::string cmd = "\"${HFR_NETNS:-scripts/netns}\" roslaunch human_friendly_robot sim.launch scenario:=" +
                     std::filesystem::absolute(scenario_file).string() + " results:=" + results +
                     " seed:=" + std::to_string(seed);
+  // The same config files as in process (--config), not the package's.
+  for (const char* name : {"robot", "bridge", "fusion", "vpf"})
+    cmd += std::string(" ") + name + "_config:=" +
+           std::filesystem::absolute(config_dir + "/" + name + ".yaml").string();
   if (!render.empty()) cmd += " video:=" + std::filesystem::absolute(render).string();
   cmd += " > " + dir + "/roslaunch.log 2>&1";
   if (std::getenv("HFR_NETNS") && std::string(std::getenv("HFR_NETNS")) == "1")
@@ -387,7 +392,7 @@ int main(int argc, char** argv)
     }
     else
     {
-      json = runStack(sc.source, sc.seed, o.render, error);
+      json = runStack(sc.source, sc.seed, o.render, o.config_dir, error);
     }
     if (json.empty())
     {
