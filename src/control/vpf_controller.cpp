@@ -18,6 +18,14 @@ constexpr double MIN_DIRECTION_M_S = 1e-9;
 constexpr size_t MAX_DETECTIONS = 16;
 // V_sum more than 120 deg off the heading: back up (LimitParams::max_reverse_speed_m_s).
 constexpr double REVERSE_COS = -0.5;
+
+/// Centre bearing of a zone's sector (which may cross the +-pi seam) [rad].
+double zoneCentre(const ZoneReport& z)
+{
+  double width = z.bearing_max_rad - z.bearing_min_rad;
+  if (width < 0.0) width += 2.0 * PI;
+  return wrapAngle(z.bearing_min_rad + 0.5 * width);
+}
 // Lateral crowd preference below this [-] leaves the V_roth side to the goal.
 constexpr double MIN_CROWD_PREFERENCE = 1e-6;
 
@@ -340,17 +348,19 @@ const Perception& VpfController::stillPeopleAsObstacles(const Perception& percep
   human = Nearest{};
   for (ZoneReport& z : still_people_.zones)
   {
-    if (z.decision != ZoneClass::HUMAN || !(z.range_m < INF)) continue;
-    if (z.still_person)
+    if (z.decision != ZoneClass::HUMAN) continue;
+    if (z.still_person && z.range_m < INF)  // fusion sets it only with an echo
     {
       z.decision = ZoneClass::OBJECT;
       z.range_m = std::max(z.range_m - params_.still_person_margin_m, 0.0);
       if (!obstacle.valid || z.range_m < obstacle.range_m) obstacle = Nearest{true, z.range_m, z.bearing_rad};
+      continue;
     }
-    else if (!human.valid || z.range_m < human.range_m)
-    {
-      human = Nearest{true, z.range_m, z.bearing_rad};
-    }
+    // As fusion places a HUMAN zone without an echo: its inner edge, centre bearing.
+    const bool echo = z.range_m < INF;
+    const double range = echo ? z.range_m : z.range_min_m;
+    if (!human.valid || range < human.range_m)
+      human = Nearest{true, range, echo ? z.bearing_rad : zoneCentre(z)};
   }
   return still_people_;
 }

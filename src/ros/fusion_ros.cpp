@@ -75,6 +75,8 @@ void FusionRos::onFrame(const human_friendly_robot::SensorFrameConstPtr& msg)
     fromMsg(*msg, frame_);
     fusion_->fuse(frame_, out_);
     if (!out_.perception.trusted) ++untrusted_frames_;
+    still_person_zones_ = 0;
+    for (const hfr::ZoneReport& z : out_.perception.zones) still_person_zones_ += z.still_person ? 1 : 0;
     const std::vector<std::string> problems = out_.diagnostics.describe();
     if (!problems.empty()) last_problem_ = problems.front();
     std_msgs::Header header = msg->header;
@@ -151,6 +153,7 @@ void FusionRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("frames", frames_);
   status.add("frames rejected by the bridge", rejected_frames_);
   status.add("untrusted frames", untrusted_frames_);
+  status.add("zones held as still people (last frame)", still_person_zones_);
   status.add("stale events", stale_events_);
   status.add("last sensor seq", last_seq_);
   status.add("last problem", last_problem_);

@@ -75,6 +75,7 @@ private:
   uint64_t frames_ = 0;
   uint64_t rejected_frames_ = 0;
   uint64_t untrusted_frames_ = 0;
+  int still_person_zones_ = 0;  ///< zones of the last frame decided HUMAN by the still-person memory
   uint64_t stale_events_ = 0;
   std::string last_problem_;
 };
