@@ -88,14 +88,23 @@ const ZoneReport* zoneAt(const FusionOutput& out, const Pose2& pose, const Vec2&
 /// The robot looks round (yaw -0.6 .. 0.6 rad) in an empty room for 2 s, so
 /// that the sonars see the floor ahead free; a person walks in (PIR 0
 /// triggered) and stops 1.4 m ahead; then, PIR silent, the robot turns
-/// left by @p turn_rad over 2 s and waits @p wait_s. Returns the last output;
-/// @p t is the next frame's stamp.
-FusionOutput walkInStopAndTurn(FusionCycle& cycle, double turn_rad, double wait_s, Vec2& person, Pose2& pose,
-                               double& t)
+/// left by @p turn_rad over 2 s and waits @p wait_s.
+struct Walk
 {
-  FusionOutput out;
+  FusionOutput out;  ///< of the last frame
+  Vec2 person;       ///< where the person stands, odom
+  Pose2 pose;        ///< the robot's last pose
+  double t = 0.0;    ///< the next frame's stamp
+};
+
+Walk walkInStopAndTurn(FusionCycle& cycle, double turn_rad, double wait_s)
+{
+  Walk walk;
+  FusionOutput& out = walk.out;
+  Vec2& person = walk.person;
+  Pose2& pose = walk.pose;
+  double& t = walk.t;
   World w;
-  t = 0.0;
   for (int k = 0; k < 40; ++k, t += PERIOD_S)
   {
     pose = Pose2{0.0, 0.0, 0.6 * std::sin(k * 0.16)};
@@ -117,7 +126,16 @@ FusionOutput walkInStopAndTurn(FusionCycle& cycle, double turn_rad, double wait_
   }
   for (double waited = 0.0; waited < wait_s; waited += PERIOD_S, t += PERIOD_S)
     cycle.fuse(see(w, pose, t, false), out);
-  return out;
+  return walk;
+}
+
+/// The zone seeing @p where in @p out is an object, not a still person.
+void expectObjectAt(const FusionOutput& out, const Pose2& pose, const Vec2& where)
+{
+  const ZoneReport* z = zoneAt(out, pose, where, 0.6);
+  ASSERT_NE(z, nullptr);
+  EXPECT_FALSE(z->still_person);
+  EXPECT_EQ(z->decision, ZoneClass::OBJECT);
 }
 
 TEST(StillPerson, APersonWhoStoppedStaysHumanWhileTheRobotTurns)
@@ -127,11 +145,9 @@ TEST(StillPerson, APersonWhoStoppedStaysHumanWhileTheRobotTurns)
   for (const bool on : {true, false})
   {
     FusionCycle cycle(tracking(on), RobotConfig::reference());
-    Vec2 person;
-    Pose2 pose;
-    double t = 0.0;
-    const FusionOutput out = walkInStopAndTurn(cycle, 0.8, 3.0, person, pose, t);
-    const ZoneReport* z = zoneAt(out, pose, person, 0.6);
+    const Walk walk = walkInStopAndTurn(cycle, 0.8, 3.0);
+    const FusionOutput& out = walk.out;
+    const ZoneReport* z = zoneAt(out, walk.pose, walk.person, 0.6);
     ASSERT_NE(z, nullptr);
     SCOPED_TRACE(on ? "tracking" : "not tracking");
     if (on)
@@ -153,14 +169,8 @@ TEST(StillPerson, TheHoldRunsOutAfterStationaryHoldS)
   FusionParams params = tracking(true);
   params.temporal.stationary_hold_s = 3.0;
   FusionCycle cycle(params, RobotConfig::reference());
-  Vec2 person;
-  Pose2 pose;
-  double t = 0.0;
-  const FusionOutput out = walkInStopAndTurn(cycle, 0.8, 3.0, person, pose, t);  // 5 s after the last HUMAN
-  const ZoneReport* z = zoneAt(out, pose, person, 0.6);
-  ASSERT_NE(z, nullptr);
-  EXPECT_FALSE(z->still_person);
-  EXPECT_EQ(z->decision, ZoneClass::OBJECT);
+  const Walk walk = walkInStopAndTurn(cycle, 0.8, 3.0);  // 5 s after the last HUMAN
+  expectObjectAt(walk.out, walk.pose, walk.person);
 }
 
 TEST(StillPerson, AWallThePirEvidenceReachedIsNotAPerson)
@@ -194,33 +204,23 @@ TEST(StillPerson, APersonWhoLeftIsForgotten)
   // Near the robot an anchor without an echo for still_person_release_frames
   // is dropped: something put down on the same spot later is an object.
   FusionCycle cycle(tracking(true), RobotConfig::reference());
-  Vec2 person;
-  Pose2 pose;
-  double t = 0.0;
-  walkInStopAndTurn(cycle, 0.0, 1.0, person, pose, t);
-  FusionOutput out;
+  Walk walk = walkInStopAndTurn(cycle, 0.0, 1.0);
   World empty;
-  for (int k = 0; k < 20; ++k, t += PERIOD_S) cycle.fuse(see(empty, pose, t, false), out);
+  for (int k = 0; k < 20; ++k, walk.t += PERIOD_S) cycle.fuse(see(empty, walk.pose, walk.t, false), walk.out);
   World box;
-  box.people = {person};  // same shape, PIR silent
-  for (int k = 0; k < 20; ++k, t += PERIOD_S) cycle.fuse(see(box, pose, t, false), out);
-  const ZoneReport* z = zoneAt(out, pose, person, 0.6);
-  ASSERT_NE(z, nullptr);
-  EXPECT_FALSE(z->still_person);
-  EXPECT_EQ(z->decision, ZoneClass::OBJECT);
+  box.people = {walk.person};  // same shape, PIR silent
+  for (int k = 0; k < 20; ++k, walk.t += PERIOD_S) cycle.fuse(see(box, walk.pose, walk.t, false), walk.out);
+  expectObjectAt(walk.out, walk.pose, walk.person);
 }
 
 TEST(StillPerson, NeedsOdometry)
 {
   FusionCycle cycle(tracking(true), RobotConfig::reference());
-  Vec2 person;
-  Pose2 pose;
-  double t = 0.0;
-  walkInStopAndTurn(cycle, 0.0, 0.0, person, pose, t);
+  const Walk walk = walkInStopAndTurn(cycle, 0.0, 0.0);
   World w;
-  w.people = {person};
+  w.people = {walk.person};
   FusionOutput out;
-  SensorFrame f = see(w, pose, t, false);
+  SensorFrame f = see(w, walk.pose, walk.t, false);
   f.odom_valid = false;
   for (int k = 0; k < 3; ++k, f.stamp_s += PERIOD_S) cycle.fuse(f, out);
   for (const ZoneReport& z : out.perception.zones) EXPECT_FALSE(z.still_person);
