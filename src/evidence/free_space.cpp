@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace hfr::evidence {
 
@@ -35,7 +36,7 @@ FreeSpaceMemory::FreeSpaceMemory(double cell_m, double half_size_m, double occup
       std::vector<Sample> ray;
       for (double d = cell_m_; d < s.max_range_m; d += cell_m_)
         ray.push_back({d, Vec2(s.x_m + d * std::cos(a), s.y_m + d * std::sin(a))});
-      rays_[i].push_back(ray);
+      rays_[i].push_back(std::move(ray));
     }
   }
 }

@@ -90,7 +90,7 @@ struct TemporalParams
   /// How recently a place must have been seen free for an echo there to have
   /// arrived [s], > 0; also how long an echo keeps its cells from being
   /// marked free by a later beam without echo (a lost echo is no proof that
-  /// a wall went away). Matches stationary_hold_s.
+  /// a wall went away). 30 s, as long as stationary_hold_s.
   double still_person_seen_free_s = 30.0;
 };
 
