@@ -19,6 +19,10 @@ constexpr double FREE_SPACE_HALF_SIZE_M = 15.0;
 // "Arrived" is asked this far behind an echo: inside a body (0.5 m deep), but
 // beyond the free-space cells that straddle a wall's surface.
 constexpr double STILL_PERSON_DEPTH_M = 0.3;
+// More than this between two sensor frames is a jump of the odometry, not
+// motion (the robot covers 0.03 m and 0.1 rad in a 0.05 s frame).
+constexpr double MAX_ODOM_STEP_M = 0.5;
+constexpr double MAX_ODOM_TURN_RAD = 1.0;
 
 std::vector<ZoneSensors> buildSensors(const FusionParams& params, const RobotConfig& robot)
 {
@@ -98,6 +102,7 @@ std::vector<std::string> FrameDiagnostics::describe() const
   if (wrong_sonar_count) s.push_back("sensor frame has the wrong number of sonar readings or flags; frame rejected");
   if (wrong_pir_count) s.push_back("sensor frame has the wrong number of PIR flags; frame rejected");
   if (memory_reset) s.push_back("sensor frame stamp went backwards; temporal memory cleared");
+  if (odom_jump) s.push_back("odometry jumped between frames; the still-person memory was cleared");
   for (int i = 0; i < 32; ++i)
     if (sonar_fault_mask & (1u << i)) s.push_back("sonar " + std::to_string(i) + " reading is invalid (fault, NaN or negative)");
   for (int j = 0; j < 32; ++j)
@@ -166,6 +171,7 @@ void FusionCycle::reset()
   motion_.clear();
   anchors_.clear();
   if (free_space_) free_space_->clear();
+  has_odom_ = false;
   has_last_stamp_ = false;
   last_stamp_s_ = 0.0;
 }
@@ -395,6 +401,17 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
   const bool track_still = temporal && params_.temporal.track_still_people && frame.odom_valid;
   if (track_still)
   {
+    // Anchors and free space are odom positions: after a jump (a reset
+    // odometry, a restarted driver) they would mark the wrong places.
+    if (has_odom_ && ((frame.odom_pose.position() - last_odom_.position()).norm() > MAX_ODOM_STEP_M ||
+                      std::fabs(angleDiff(frame.odom_pose.yaw_rad, last_odom_.yaw_rad)) > MAX_ODOM_TURN_RAD))
+    {
+      anchors_.clear();
+      free_space_->clear();
+      diag.odom_jump = true;
+    }
+    has_odom_ = true;
+    last_odom_ = frame.odom_pose;
     odom_cos_ = std::cos(frame.odom_pose.yaw_rad);
     odom_sin_ = std::sin(frame.odom_pose.yaw_rad);
   }

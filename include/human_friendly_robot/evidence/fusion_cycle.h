@@ -48,6 +48,7 @@ struct FrameDiagnostics
   bool wrong_sonar_count = false;  ///< sonar_range_m or a non-empty sonar_valid has the wrong length
   bool wrong_pir_count = false;    ///< pir_triggered or a non-empty pir_valid has the wrong length
   bool memory_reset = false;       ///< the stamp went backwards: the temporal memory was cleared
+  bool odom_jump = false;          ///< odometry jumped: the still-person memory (odom positions) was cleared
   uint32_t sonar_fault_mask = 0;   ///< bit i set: sonar i gave no usable reading
   uint32_t pir_fault_mask = 0;     ///< bit j set: PIR j was flagged invalid
   int untrusted_zones = 0;         ///< zones decided UNKNOWN for lack of trustworthy input
@@ -182,6 +183,8 @@ private:
   std::vector<ZoneMemory> memory_;
   MotionCue motion_;
   std::vector<StillAnchor> anchors_;  ///< at most one per zone
+  bool has_odom_ = false;             ///< last_odom_ holds the last frame's valid pose
+  Pose2 last_odom_;
   std::optional<FreeSpaceMemory> free_space_;  ///< set when track_still_people
   bool has_last_stamp_ = false;
   double last_stamp_s_ = 0.0;

@@ -226,6 +226,27 @@ TEST(StillPerson, NeedsOdometry)
   for (const ZoneReport& z : out.perception.zones) EXPECT_FALSE(z.still_person);
 }
 
+TEST(StillPerson, AnOdometryJumpClearsTheMemory)
+{
+  // Anchors and free space are odom positions: after the odometry jumps they
+  // stand for the wrong places, so they go, and diagnostics say so. Here an
+  // echo lands on the old anchor (without the clearing it would be a still
+  // person).
+  FusionCycle cycle(tracking(true), RobotConfig::reference());
+  Walk walk = walkInStopAndTurn(cycle, 0.8, 0.5);
+  const Pose2 jumped{walk.pose.x_m + 0.6, walk.pose.y_m, walk.pose.yaw_rad};
+  World w;
+  w.people = {walk.person};
+  SensorFrame f = see(w, jumped, walk.t, false);
+  cycle.fuse(f, walk.out);
+  EXPECT_TRUE(walk.out.diagnostics.odom_jump);
+  EXPECT_FALSE(walk.out.diagnostics.describe().empty());
+  for (const ZoneReport& z : walk.out.perception.zones) EXPECT_FALSE(z.still_person);
+  f.stamp_s += PERIOD_S;
+  cycle.fuse(f, walk.out);
+  EXPECT_FALSE(walk.out.diagnostics.odom_jump);  // one report per jump
+}
+
 TEST(StillPerson, ParamsAreValidated)
 {
   FusionParams p = tracking(true);
