@@ -295,9 +295,11 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES hfr_run)
 
   # Full-stack determinism: the same lockstep run three times, once with the
-  # nodelet manager frozen again and again; the results must not differ.
+  # nodelet manager frozen again and again; the results must not differ, from
+  # each other or from the in-process run. heat_decoy: its PIR triggers made
+  # in-process and stack runs part when stamps differed in the last bit.
   set(_det_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/stack-lockstep_determinism.xml)
   catkin_run_tests_target(stack lockstep_determinism stack-lockstep_determinism.xml
-    COMMAND "${PROJECT_SOURCE_DIR}/test/stack/lockstep_determinism.py --scenario ${PROJECT_SOURCE_DIR}/scenarios/crossing.yaml --results ${_det_xml}"
-    DEPENDENCIES simulator hfr_nodelets)
+    COMMAND "${PROJECT_SOURCE_DIR}/test/stack/lockstep_determinism.py --scenario ${PROJECT_SOURCE_DIR}/scenarios/heat_decoy.yaml --results ${_det_xml} --hfr-run ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_run --config ${PROJECT_SOURCE_DIR}/config"
+    DEPENDENCIES simulator hfr_nodelets hfr_run)
 endif()

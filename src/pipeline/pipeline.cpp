@@ -6,6 +6,8 @@ namespace hfr::pipeline {
 
 namespace {
 
+// The bridge's watchdogs and commander run on this (BridgeRos::peer_now_s_);
+// message stamps are peerStampSeconds().
 double seconds(int64_t utime) { return 1e-6 * static_cast<double>(utime); }
 
 }  // namespace
@@ -37,8 +39,9 @@ void Pipeline::onMotorState(const MotorState& state)
   const double t = seconds(state.utime);
   commander_.motorState(state, t);
   odometry_.update(state.left_ticks, state.right_ticks, state.utime);
-  state_.stamp_s = t;
+  state_.stamp_s = peerStampSeconds(state.utime);  // the odom message's stamp
   state_.pose = odometry_.pose();
+  state_.pose.yaw_rad = yawThroughQuaternion(state_.pose.yaw_rad);  // as the odom message carries it
   state_.v_m_s = odometry_.twist().v_m_s;
   state_.omega_rad_s = odometry_.twist().omega_rad_s;
   has_state_ = true;
@@ -51,7 +54,7 @@ std::optional<MotorCommand> Pipeline::onSensorFrame(const McuFrame& frame)
   if (check_.drop) return std::nullopt;
   if (check_.usable) commander_.sensorFrame(frame.seq, t, t);
   // Same order as the ROS path: bridge -> fusion -> controller -> bridge.
-  bridge::toFusionInput(frame, check_, t, fusion_in_);
+  bridge::toFusionInput(frame, check_, peerStampSeconds(frame.utime), fusion_in_);  // the sensor_frame stamp
   fusion_in_.odom_valid = has_state_;  // the motion cue needs a pose: any encoder sample gives one
   fusion_in_.odom_pose = odometry_.pose();
   fusion_.fuse(fusion_in_, fusion_out_);

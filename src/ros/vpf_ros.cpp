@@ -142,7 +142,7 @@ void VpfRos::onOdom(const nav_msgs::OdometryConstPtr& msg)
   state_.stamp_s = msg->header.stamp.toSec();
   state_.pose.x_m = msg->pose.pose.position.x;
   state_.pose.y_m = msg->pose.pose.position.y;
-  state_.pose.yaw_rad = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  state_.pose.yaw_rad = yawFromQuaternion(q.x, q.y, q.z, q.w);
   state_.v_m_s = msg->twist.twist.linear.x;
   state_.omega_rad_s = msg->twist.twist.angular.z;
   has_odom_ = true;

@@ -5,9 +5,11 @@ fusion, VPF) is repeatedly frozen with SIGSTOP for 0.3 s, as a loaded host
 would deschedule it. All three results JSON files must be identical except for
 latency_ms and wall_time_s: the simulator waits for the stack, and the bridge's
 watchdogs run on the simulator's clock (watchdogs_on_peer_clock), so neither
-the host's speed nor its stalls may change a run.
+the host's speed nor its stalls may change a run. With --hfr-run, the same
+scenario in process (pipeline::Pipeline, no ROS or LCM) must give that result
+too: the two differ only in transport (DESIGN section 2).
 
-  lockstep_determinism.py --scenario FILE --results JUNIT.xml [--keep DIR]
+  lockstep_determinism.py --scenario FILE --results JUNIT.xml [--hfr-run EXE --config DIR] [--keep DIR]
 
 Run inside scripts/netns (LCM); it starts its own ROS master on a spare port.
 """
@@ -27,6 +29,7 @@ RUN_TIMEOUT_S = 120.0
 STALL_S = 0.3       # each freeze of the nodelet manager
 RESUME_S = 0.1      # between freezes
 IGNORED = {"latency_ms", "wall_time_s"}  # host-dependent by nature
+NOT_COMPARED_IN_PROCESS = IGNORED | {"mode"}
 
 
 def free_port():
@@ -101,6 +104,8 @@ def main():
     ap.add_argument("--scenario", required=True)
     ap.add_argument("--results", required=True, help="JUnit XML to write")
     ap.add_argument("--keep", help="folder for the results JSON and logs (default: a temp folder)")
+    ap.add_argument("--hfr-run", help="the scenario runner, to compare with the in-process run")
+    ap.add_argument("--config", help="config folder of the in-process run (the stack's config files)")
     args = ap.parse_args()
     # Nodes run in ROS_HOME: every path they get must be absolute.
     args.scenario = os.path.abspath(args.scenario)
@@ -129,6 +134,23 @@ def main():
 
     compare("repeated_run_is_identical", "first", "second")
     compare("stalled_run_is_identical", "first", "stalled")
+    if args.hfr_run:
+        out = work / "inprocess.json"
+        cmd = [args.hfr_run, "--scenario", args.scenario, "--results", str(out), "--quiet"]
+        if args.config:
+            cmd += ["--config", args.config]
+        subprocess.run(cmd, capture_output=True, text=True)
+        try:
+            inproc = json.loads(out.read_text())[0]
+            stack = runs["first"]
+            d = [] if stack is None else [
+                f"{k}: {inproc.get(k)!r} (in process) != {stack.get(k)!r} (stack)"
+                for k in sorted(set(stack) - NOT_COMPARED_IN_PROCESS) if inproc.get(k) != stack.get(k)]
+            error = "missing results (first run failed)" if stack is None else "; ".join(d)
+        except (OSError, ValueError, IndexError) as e:
+            error = f"no in-process results from {' '.join(cmd)}: {e}"
+        cases.append(("inprocess_run_is_identical", 0.0, error))
+        print(f"inprocess_run_is_identical: {'identical' if not error else 'DIFFERENT: ' + error}")
 
     suite = ET.Element("testsuite", name=f"lockstep_determinism_{name}", tests=str(len(cases)),
                        failures=str(sum(1 for c in cases if c[2])), errors="0")

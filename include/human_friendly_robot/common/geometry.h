@@ -63,4 +63,18 @@ struct Pose2
   bool isFinite() const { return std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(yaw_rad); }
 };
 
+/// Yaw of the unit quaternion (x, y, z, w) about z [rad] (ZYX convention).
+inline double yawFromQuaternion(double x, double y, double z, double w)
+{
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
+/// @p yaw_rad after a trip through a yaw-only quaternion, as the VPF nodelet
+/// reads it from an odometry message: not always the same double. The
+/// in-process pipeline uses it so that both take the same decisions.
+inline double yawThroughQuaternion(double yaw_rad)
+{
+  return yawFromQuaternion(0.0, 0.0, std::sin(0.5 * yaw_rad), std::cos(0.5 * yaw_rad));
+}
+
 }  // namespace hfr

@@ -93,4 +93,18 @@ struct Heartbeat
   int64_t uptime_ms = 0; ///< [ms]
 };
 
+/// A peer's utime [us] as the seconds the nodelets see when they stamp
+/// messages with the peer's clock (BridgeParams::stamp_from_peer_clock):
+/// exactly ros::Time(utime * 1000 ns).toSec(), whole seconds + 1e-9 * the
+/// nanoseconds, which is not always the same double as 1e-6 * utime. The
+/// in-process pipeline uses it where the nodelets read a message stamp, so
+/// that both take the same decisions (test_ros checks it against ros::Time).
+/// Negative utimes count as 0, as the bridge does.
+inline double peerStampSeconds(int64_t utime)
+{
+  const uint64_t ns = static_cast<uint64_t>(utime > 0 ? utime : 0) * 1000u;
+  return static_cast<double>(static_cast<uint32_t>(ns / 1000000000u)) +
+         1e-9 * static_cast<double>(static_cast<uint32_t>(ns % 1000000000u));
+}
+
 }  // namespace hfr

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace {
 
@@ -143,4 +144,33 @@ TEST(Conversions, OdometryAndRanges)
   EXPECT_TRUE(std::isnan(r.range));
   hfr::toMsg(robot.sonars[3], hfr::SonarStatus::OK, 1.0f, false, ros::Time(1.0), 1.0, r);
   EXPECT_TRUE(std::isnan(r.range)) << "a reading the validator refused is not data";
+}
+
+// The in-process pipeline mirrors two roundings of the ROS path bit for bit
+// (the stack and the in-process runs must take the same decisions).
+TEST(Conversions, PeerStampSecondsIsWhatRosTimeGives)
+{
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int64_t> utime(0, int64_t{4000000000} * 1000000);
+  for (int i = 0; i < 100000; ++i)
+  {
+    const int64_t u = i < 2000 ? int64_t{50000} * i : utime(rng);  // frame times, then anything
+    ros::Time t;
+    t.fromNSec(static_cast<uint64_t>(u) * 1000u);
+    ASSERT_EQ(hfr::peerStampSeconds(u), t.toSec()) << u;
+  }
+  EXPECT_EQ(hfr::peerStampSeconds(-5), 0.0);
+}
+
+TEST(Conversions, YawThroughQuaternionIsWhatTheOdomMessageCarries)
+{
+  const hfr::RobotConfig robot = hfr::RobotConfig::reference();
+  for (double yaw = -3.2; yaw <= 3.2; yaw += 0.0137)
+  {
+    nav_msgs::Odometry odom;
+    geometry_msgs::TransformStamped tf;
+    hfr::toMsg(hfr::Pose2{0.0, 0.0, yaw}, hfr::bridge::BodyTwist{}, robot, ros::Time(1.0), odom, tf);
+    const geometry_msgs::Quaternion& q = odom.pose.pose.orientation;
+    ASSERT_EQ(hfr::yawThroughQuaternion(yaw), hfr::yawFromQuaternion(q.x, q.y, q.z, q.w)) << yaw;
+  }
 }
