@@ -11,8 +11,8 @@ fusion:
     # still_person) while the robot drives round them, in odom (needs
     # odometry). Measured (docs/benchmark.md): a person who stops in the path
     # (scenarios/person_stops_in_path.yaml) is passed at >= 0.30 m in 20 of
-    # 20 seeds, 0 without; suite 2024 human contacts 27 -> 25, time near
-    # people 5.38 -> 4.67 %; suite 99 contacts 38 -> 28, success 0.978 -> 0.982.
+    # 20 seeds, 0 without; suite 2024 human contacts 27 -> 24, time near
+    # people 5.38 -> 4.61 %; suite 99 contacts 38 -> 30, success 0.978 -> 0.980.
     track_still_people: true
   pir:
     reliability: 0.9              # the paper: PIRs miss about 10 % of the time
