@@ -86,7 +86,11 @@ FrameCheck FrameValidator::check(const McuFrame& f)
       ++counters_.duplicates;
       return c;
     }
-    if (d < 0 && (f.seq == 0 || -d >= params_.reset_threshold))
+    // A reboot restarts seq and clock; when its first frames were lost, seq
+    // alone looks like reordering (a reboot 2 s after the last one came back
+    // at seq 1-40 and was dropped until it passed the old seq), the clock does not.
+    const double back_s = 1e-6 * (static_cast<double>(last_utime_) - static_cast<double>(f.utime));
+    if (d < 0 && (f.seq == 0 || -d >= params_.reset_threshold || back_s > params_.max_utime_jump_s))
     {
       c.problems |= SEQ_RESET;
       ++counters_.resets;

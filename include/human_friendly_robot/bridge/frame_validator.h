@@ -41,7 +41,8 @@ struct ValidatorParams
   double range_tolerance_m = 0.05;
   /// A forward step of the MCU clock larger than this is a jump [s], > 0.
   double max_utime_jump_s = 1.0;
-  /// A seq this far behind the last one (or 0) is a reset, not reordering.
+  /// A seq this far behind the last one (or 0), or any seq behind it with a
+  /// clock more than max_utime_jump_s behind, is a reset, not reordering.
   int32_t reset_threshold = 100;
 
   std::vector<std::string> validate() const;

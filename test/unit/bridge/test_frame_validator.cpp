@@ -302,6 +302,24 @@ TEST(FrameValidator, FarBackwardSeqIsAResetNearBackwardIsReordering)
   EXPECT_EQ(v.counters().duplicates, 1u);
 }
 
+TEST(FrameValidator, AnEarlyRebootWithItsFirstFramesLostIsAReset)
+{
+  // 50 frames, then the MCU reboots and its frames 0 and 1 are lost: seq 2
+  // is only 48 behind (under reset_threshold), but its clock is 2.4 s behind.
+  bridge::FrameValidator v(robot());
+  for (int32_t k = 0; k < 50; ++k) v.check(cleanFrame(k, FIRST_UTIME_US + k * PERIOD_US));
+  bridge::FrameCheck c = v.check(cleanFrame(2, 2 * PERIOD_US));
+  EXPECT_EQ(c.problems, uint32_t(bridge::SEQ_RESET)) << bridge::describeProblems(c.problems);
+  EXPECT_FALSE(c.drop);
+  EXPECT_TRUE(c.usable);
+  EXPECT_EQ(v.check(cleanFrame(3, 3 * PERIOD_US)).problems, 0u);
+  // A late frame of the stream, its clock only a little behind, is still reordering.
+  v.check(cleanFrame(10, 10 * PERIOD_US));
+  c = v.check(cleanFrame(8, 8 * PERIOD_US));
+  EXPECT_TRUE(c.drop);
+  EXPECT_EQ(v.counters().resets, 1u);
+}
+
 TEST(FrameValidator, ClockSteppingBackIsReported)
 {
   const McuFrame f = cleanFrame(FIRST_SEQ + 1, FIRST_UTIME_US - 1);
