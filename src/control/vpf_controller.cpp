@@ -485,12 +485,13 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.
-  out.speed_cap =
-      computeSpeedCap(human.valid ? governor_near_human_ : params_.governor, perception, robot_.radius_m);
+  // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
+  const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;
+  out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
   v = std::min(v, out.speed_cap.max_forward_m_s);
   if (v < 0.0)
   {
-    out.reverse_cap = computeSpeedCap(params_.governor, mirrored(perception), robot_.radius_m);
+    out.reverse_cap = computeSpeedCap(governor, mirrored(perception), robot_.radius_m);
     v = std::max(v, -out.reverse_cap.max_forward_m_s);
   }
 

@@ -34,7 +34,8 @@ struct GovernorParams
   double unknown_half_angle_rad = 1.0472; ///< "ahead": zones overlapping +-this around +x [rad] (60 deg)
   /// False: no unknown-zone cap while a human is in A0 (the controller's human
   /// case): getting away from a person who closes in outweighs caution about
-  /// a zone fusion cannot decide. The stopping-distance caps stay.
+  /// a zone fusion cannot decide, driving forward or (when allowed) backing
+  /// away. The stopping-distance caps stay.
   bool slow_in_unknown_near_human = true;
   /// True: the attraction V_a (eq. 7) may not pull the robot toward a detected
   /// human faster than maxApproachSpeed(); its component along each HUMAN

@@ -597,6 +597,37 @@ TEST(VpfController, BackingUpIsCappedByWhatIsBehind)
   EXPECT_THROW(VpfController(bad, robot()), std::invalid_argument);
 }
 
+TEST(VpfController, BackingAwayFromAPersonIgnoresTheUnknownCapWhenForwardDoes)
+{
+  // A person close ahead pushes the robot backwards; the zone behind is
+  // undecided. With slow_in_unknown_near_human off, the unknown-zone cap
+  // holds back neither driving forward nor backing away from the person.
+  for (const bool near_human : {true, false})
+  {
+    VpfParams params;
+    params.limits.max_reverse_speed_m_s = 0.5;
+    params.governor.slow_in_unknown_near_human = near_human;
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.15, 0.0);
+    p.zones[4].decision = hfr::ZoneClass::UNKNOWN;  // behind, no echo
+    VpfController c(params, robot());
+    double t = 0.0;
+    const VpfOutput out = repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 40, t);
+    SCOPED_TRACE(near_human ? "capped near a human" : "not capped near a human");
+    ASSERT_LT(out.v_m_s, 0.0);
+    if (near_human)
+    {
+      EXPECT_EQ(out.reverse_cap.cause, SpeedLimitCause::UNKNOWN_ZONE);
+      EXPECT_GE(out.v_m_s, -params.governor.unknown_speed_m_s - CMD_TOL);
+    }
+    else
+    {
+      EXPECT_NE(out.reverse_cap.cause, SpeedLimitCause::UNKNOWN_ZONE);
+      EXPECT_LT(out.v_m_s, -params.governor.unknown_speed_m_s - 0.05);
+    }
+  }
+}
+
 TEST(VpfController, GivingWayToAPersonIsNotBeingStuck)
 {
   // A person stands in A0 right in front; the robot makes no progress for 30 s.
