@@ -98,7 +98,10 @@ public:
   /// K < conflict_threshold -> HUMAN; else K >= conflict_threshold -> UNKNOWN;
   /// else Bel({human, object}) >= occupied_threshold -> OBJECT if
   /// Bel({object, free}) >= not_human_threshold, UNKNOWN otherwise;
-  /// else Bel({free}) >= free_threshold -> FREE; else UNKNOWN.
+  /// else Bel({free}) >= free_threshold -> FREE; else UNKNOWN. With
+  /// TemporalParams::track_still_people, a trusted, unconflicted zone that is
+  /// not FREE and whose echo arrived at a still person's anchor is HUMAN with
+  /// ZoneReport::still_person set.
   /// ZoneReport::range_m / bearing_rad are this frame's nearest echo in the
   /// zone (from the base_link origin, on the sonar's axis; +inf = none).
   /// nearest_human is the nearest HUMAN zone, nearest_obstacle the nearest
