@@ -18,14 +18,6 @@ constexpr double MIN_DIRECTION_M_S = 1e-9;
 constexpr size_t MAX_DETECTIONS = 16;
 // V_sum more than 120 deg off the heading: back up (LimitParams::max_reverse_speed_m_s).
 constexpr double REVERSE_COS = -0.5;
-
-/// Centre bearing of a zone's sector (which may cross the +-pi seam) [rad].
-double zoneCentre(const ZoneReport& z)
-{
-  double width = z.bearing_max_rad - z.bearing_min_rad;
-  if (width < 0.0) width += 2.0 * PI;
-  return wrapAngle(z.bearing_min_rad + 0.5 * width);
-}
 // Lateral crowd preference below this [-] leaves the V_roth side to the goal.
 constexpr double MIN_CROWD_PREFERENCE = 1e-6;
 
@@ -360,7 +352,7 @@ const Perception& VpfController::stillPeopleAsObstacles(const Perception& percep
     const bool echo = z.range_m < INF;
     const double range = echo ? z.range_m : z.range_min_m;
     if (!human.valid || range < human.range_m)
-      human = Nearest{true, range, echo ? z.bearing_rad : zoneCentre(z)};
+      human = Nearest{true, range, echo ? z.bearing_rad : sectorCenterRad(z.bearing_min_rad, z.bearing_max_rad)};
   }
   return still_people_;
 }

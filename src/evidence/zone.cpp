@@ -4,18 +4,9 @@
 
 namespace hfr::evidence {
 
-double ZoneGeometry::widthRad() const
-{
-  double w = bearing_max_rad - bearing_min_rad;
-  // Counter-clockwise extent: a sector crossing the seam has max < min.
-  if (w <= 0.0) w += 2.0 * PI;
-  return w;
-}
+double ZoneGeometry::widthRad() const { return sectorWidthRad(bearing_min_rad, bearing_max_rad); }
 
-double ZoneGeometry::centerRad() const
-{
-  return wrapAngle(bearing_min_rad + 0.5 * widthRad());
-}
+double ZoneGeometry::centerRad() const { return sectorCenterRad(bearing_min_rad, bearing_max_rad); }
 
 bool ZoneGeometry::containsBearing(double bearing_rad) const
 {

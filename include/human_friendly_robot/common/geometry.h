@@ -63,6 +63,21 @@ struct Pose2
   bool isFinite() const { return std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(yaw_rad); }
 };
 
+/// Counter-clockwise extent of the sector from @p min_rad to @p max_rad
+/// (max < min crosses the +-pi seam; max == min is the full circle) [rad].
+inline double sectorWidthRad(double min_rad, double max_rad)
+{
+  double w = max_rad - min_rad;
+  if (w <= 0.0) w += 2.0 * PI;
+  return w;
+}
+
+/// Centre bearing of that sector, wrapped [rad].
+inline double sectorCenterRad(double min_rad, double max_rad)
+{
+  return wrapAngle(min_rad + 0.5 * sectorWidthRad(min_rad, max_rad));
+}
+
 /// Yaw of the unit quaternion (x, y, z, w) about z [rad] (ZYX convention).
 inline double yawFromQuaternion(double x, double y, double z, double w)
 {
