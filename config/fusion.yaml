@@ -14,6 +14,13 @@ fusion:
     # 20 seeds, 0 without; suite 2024 human contacts 27 -> 24, time near
     # people 5.38 -> 4.61 %; suite 99 contacts 38 -> 30, success 0.978 -> 0.980.
     track_still_people: true
+    # A zone that stays HUMAN but whose sonar lost its echo for a frame, or
+    # whose person is between two 30 deg beams, reports its last echo for up
+    # to 0.3 s, not "no echo", which the controller must place at the zone's
+    # inner edge (0 m away: a violent swerve). Together with vpf's
+    # field.human_pass_range_m, suites 2024 / 99: human contacts 24 / 30 ->
+    # 20 / 23 (docs/benchmark.md, "Fourth round").
+    echo_hold_s: 0.3
   pir:
     reliability: 0.9              # the paper: PIRs miss about 10 % of the time
   decision:

@@ -38,6 +38,15 @@ vpf:
     # crossing passes 20 (was 6) and the paper's scenario 8 (was 0), but
     # head_on_corridor 0 (was 8): see docs/benchmark.md.
     human_rotation_ahead_only: true
+    # V_roth also for the nearest person ahead (+-0.6 rad) beyond A0, up to
+    # 2.8 m clearance (the PIRs' 3 m): a person walking at the robot is
+    # 1.5 m away when A0 begins, too late for a differential drive to turn
+    # and get out of their way. With fusion's temporal.echo_hold_s, suites
+    # 2024 / 99: success 0.986 / 0.980 -> 0.988 / 0.984, human contacts
+    # 24 (19 runs) / 30 (17) -> 20 (13) / 23 (16), obstacle contacts 1 / 1
+    # -> 0 / 0, time within 0.45 m 4.61 / 3.87 % -> 3.37 / 4.01 %; the
+    # paper's scenario 18 -> 16 of 20 seeds (docs/benchmark.md).
+    human_pass_range_m: 2.8
   limits:
     # Opt-in, beyond the paper: back away (up to this speed) from a person
     # walking at the robot instead of turning on the spot first (0 = forward only).

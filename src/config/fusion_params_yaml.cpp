@@ -27,6 +27,7 @@ void readTemporal(YamlReader& t, evidence::TemporalParams& p)
   t.get("stationary_hold_s", p.stationary_hold_s);
   t.get("hold_range_tolerance_m", p.hold_range_tolerance_m);
   t.get("track_still_people", p.track_still_people);
+  t.get("echo_hold_s", p.echo_hold_s);
   t.get("still_person_radius_m", p.still_person_radius_m);
   t.get("still_person_release_range_m", p.still_person_release_range_m);
   t.get("still_person_release_frames", p.still_person_release_frames);

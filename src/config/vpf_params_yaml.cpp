@@ -26,6 +26,9 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   f.get("rotation_gain", p.field.rotation_gain);
   f.get("human_rotation_gain", p.field.human_rotation_gain);
   f.get("human_rotation_ahead_only", p.field.human_rotation_ahead_only);
+  f.get("human_pass_range_m", p.field.human_pass_range_m);
+  f.get("human_pass_half_angle_rad", p.field.human_pass_half_angle_rad);
+  f.get("human_pass_gain", p.field.human_pass_gain);
   f.get("obstacle_decay_m", p.field.obstacle_decay_m);
   f.get("human_decay_m", p.field.human_decay_m);
   f.get("min_distance_m", p.field.min_distance_m);

@@ -217,6 +217,28 @@ void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local,
                                      f.min_distance_m, side);
 }
 
+void VpfController::passTerm(const Perception& perception, const Vec2& goal_local, double now_s, VpfTerms& t)
+{
+  const FieldParams& f = params_.field;
+  if (!(f.human_pass_range_m > 0.0)) return;
+  Detection ahead;
+  const double cos_max = std::cos(f.human_pass_half_angle_rad);
+  for (const ZoneReport& z : perception.zones)
+  {
+    if (z.decision != ZoneClass::HUMAN || !(z.range_m < INF) || std::cos(z.bearing_rad) < cos_max) continue;
+    const double clearance = z.range_m - robot_.radius_m;
+    if (clearance <= f.human_pass_range_m && clearance < ahead.clearance_m)
+      ahead = Detection{true, clearance, z.bearing_rad};
+  }
+  if (!ahead.valid) return;
+  const int side = human_side_.selectPreferred(now_s, goalSide(ahead.bearing_rad, goal_local),
+                                               f.human_rotation_hysteresis, f.rotation_side_memory_s,
+                                               f.rotation_hysteresis, freerSide(perception));
+  t.v_rot_human = rotationAheadWeight(ahead.bearing_rad) *
+                  rotationalVelocity(f.human_pass_gain, ahead.clearance_m, ahead.bearing_rad, f.human_decay_m,
+                                     f.min_distance_m, side);
+}
+
 double VpfController::rotationAheadWeight(double bearing_rad) const
 {
   // Ahead of the heading (weighting by the goal direction instead did worse
@@ -417,7 +439,11 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     out.vpf_case = VpfCase::HUMAN;
     humanTerms(human, goal_local, perception, now_s, t);
   }
-  else if (obstacle.valid)
+  else
+  {
+    passTerm(perception, goal_local, now_s, t);
+  }
+  if (!human.valid && obstacle.valid)
   {
     out.vpf_case = VpfCase::OBSTACLE;
     if (params_.gnron.enabled && d_goal < params_.gnron.influence_m)

@@ -24,6 +24,12 @@ std::vector<std::string> FieldParams::validate() const
     e.push_back("human_gain must be >= obstacle_gain (humans have priority, eq. 9 vs eq. 8)");
   if (!positiveFinite(obstacle_decay_m)) e.push_back("obstacle_decay_m must be > 0 m");
   if (!positiveFinite(human_decay_m)) e.push_back("human_decay_m must be > 0 m");
+  if (!(std::isfinite(human_pass_gain) && human_pass_gain >= 0.0)) e.push_back("human_pass_gain must be >= 0");
+  if (!(std::isfinite(human_pass_range_m) && human_pass_range_m >= 0.0))
+    e.push_back("human_pass_range_m must be >= 0 m");
+  if (!(std::isfinite(human_pass_half_angle_rad) && human_pass_half_angle_rad > 0.0 &&
+        human_pass_half_angle_rad <= 0.5 * PI))
+    e.push_back("human_pass_half_angle_rad must be in (0, pi/2]");
   if (!positiveFinite(min_distance_m)) e.push_back("min_distance_m must be > 0 m");
   if (!(std::isfinite(rotation_hysteresis) && rotation_hysteresis >= 0.0 && rotation_hysteresis < 1.0))
     e.push_back("rotation_hysteresis must be in [0, 1)");

@@ -211,6 +211,25 @@ void FusionCycle::rejectFrame(FusionOutput& out) const
   out.perception.trusted = false;
 }
 
+void FusionCycle::holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMemory& mem) const
+{
+  if (std::isfinite(report.range_m))
+  {
+    const Vec2 p = report.range_m * Vec2(std::cos(report.bearing_rad), std::sin(report.bearing_rad));
+    mem.has_echo = true;
+    mem.echo_in_odom = frame.odom_valid;
+    mem.echo_point_m = frame.odom_valid ? frame.odom_pose.toParent(p) : p;
+    mem.echo_s = frame.stamp_s;
+    return;
+  }
+  if (report.decision != ZoneClass::HUMAN || !mem.has_echo || mem.echo_in_odom != frame.odom_valid ||
+      !(frame.stamp_s - mem.echo_s <= params_.temporal.echo_hold_s))
+    return;
+  const Vec2 p = mem.echo_in_odom ? frame.odom_pose.toLocal(mem.echo_point_m) : mem.echo_point_m;
+  report.range_m = p.norm();
+  report.bearing_rad = std::atan2(p.y(), p.x());
+}
+
 void FusionCycle::updateMoved(std::size_t zone, double stamp_s, double range_m)
 {
   ZoneMemory& mem = memory_[zone];
@@ -574,6 +593,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       mem.last_human_s = frame.stamp_s;
     }
 
+    if (params_.temporal.echo_hold_s > 0.0) holdEcho(frame, report, mem);
     if (report.decision == ZoneClass::HUMAN)
       keepNearest(report, params_.zones[z], out.perception.nearest_human);
     else if (report.decision == ZoneClass::OBJECT ||

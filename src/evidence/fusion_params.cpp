@@ -83,6 +83,8 @@ std::vector<std::string> FusionParams::validate() const
     e.push_back("temporal.still_person_seen_free_s must be finite and > 0");
   if (!(std::isfinite(temporal.still_person_release_range_m) && temporal.still_person_release_range_m > 0.0))
     e.push_back("temporal.still_person_release_range_m must be finite and > 0");
+  if (!(std::isfinite(temporal.echo_hold_s) && temporal.echo_hold_s >= 0.0))
+    e.push_back("temporal.echo_hold_s must be finite and >= 0");
   if (temporal.still_person_release_frames < 1) e.push_back("temporal.still_person_release_frames must be >= 1");
 
   if (max_untrusted_zones < 0) e.push_back("max_untrusted_zones must be >= 0");

@@ -151,6 +151,8 @@ private:
   /// The human case of eq. 11 (V_rephuman, V_roth) into @p terms.
   void humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception, double now_s,
                   VpfTerms& terms);
+  /// V_roth for the nearest person ahead outside A0 (FieldParams::human_pass_range_m).
+  void passTerm(const Perception& perception, const Vec2& goal_local, double now_s, VpfTerms& terms);
   /// Cuts V_a's component toward every HUMAN zone to the governor's approach cap.
   void shapeAttraction(const Perception& perception, Vec2& v_a) const;
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);

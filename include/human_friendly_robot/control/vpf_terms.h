@@ -27,6 +27,16 @@ struct FieldParams
   /// False (the default): the paper's V_roth at any bearing. config/vpf.yaml
   /// turns it on (measured there and in docs/benchmark.md).
   bool human_rotation_ahead_only = false;
+  /// Beyond the paper: V_roth (eq. 10 form with human_pass_gain, weighted as
+  /// human_rotation_ahead_only says) also acts on the nearest HUMAN echo
+  /// ahead (within human_pass_half_angle_rad of the heading) outside A0, up
+  /// to this clearance [m], while eq. 11 stays in its attraction or obstacle
+  /// case: a differential drive must start turning aside from someone walking
+  /// at it before the human case begins, and the side it picks is the one the
+  /// human case keeps. 0 (the default) = V_roth only inside A0.
+  double human_pass_range_m = 0.0;
+  double human_pass_gain = 3.0;            ///< gain of that V_roth (eq. 10 form) [m^2/s]
+  double human_pass_half_angle_rad = 0.6;  ///< "ahead" for human_pass_range_m [rad], in (0, pi/2]
   /// obs_rad of eq. 8 and 10 [m]. The paper gives no value; g_rad's 0.4 m keeps
   /// the obstacle field as local as the goal's.
   double obstacle_decay_m = 0.4;

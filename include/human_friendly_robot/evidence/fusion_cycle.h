@@ -143,6 +143,10 @@ private:
     bool moved = false;            ///< the zone's echo moved within MotionCueParams::hold_s
     double moved_range_m = 0.0;    ///< where that echo last was (range from base_link) [m]
     double moved_s = 0.0;          ///< when [s]
+    bool has_echo = false;         ///< echo_point_m holds the zone's last echo
+    bool echo_in_odom = false;     ///< echo_point_m is in odom (else base_link)
+    Vec2 echo_point_m = Vec2::Zero();  ///< the last echo (TemporalParams::echo_hold_s) [m]
+    double echo_s = 0.0;           ///< when [s]
   };
 
   /// Where an echo may have come from: points across its beam's arc, in odom [m].
@@ -174,6 +178,9 @@ private:
   /// Moves the anchor near @p arc there, or adds one (replacing the oldest when full).
   void recordAnchor(const EchoArc& arc, double stamp_s);
   ZoneClass decide(const ZoneEvidence& z) const;
+  /// Records @p report's echo, or gives a HUMAN zone without one its recent
+  /// echo (TemporalParams::echo_hold_s).
+  void holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMemory& mem) const;
   /// Extends this frame's zone_moving_[zone] by the zone's recent motion
   /// (MotionCueParams::hold_s) and records it.
   void updateMoved(std::size_t zone, double stamp_s, double range_m);

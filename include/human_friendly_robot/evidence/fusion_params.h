@@ -92,6 +92,15 @@ struct TemporalParams
   /// marked free by a later beam without echo (a lost echo is no proof that
   /// a wall went away). 30 s, as long as stationary_hold_s.
   double still_person_seen_free_s = 30.0;
+  /// A zone decided HUMAN whose sonars give no echo in this frame reports its
+  /// last echo (range and bearing; kept in odom, so seen from the robot's
+  /// current pose, when the frames carry odometry) if that is at most this
+  /// old [s]: a lost echo, or a body between two sonars' beams, is still
+  /// about where it was, not at the zone's inner edge where the controller
+  /// must place an echo-less human (0 m away: a violent swerve). Zones of
+  /// other decisions report what they see (holding objects changed how the
+  /// robot leaves a U trap). 0 = off, >= 0.
+  double echo_hold_s = 0.0;
 };
 
 /// Thresholds of the decision (paper step 5). Belief of a set A is Bel(A).

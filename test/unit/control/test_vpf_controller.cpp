@@ -672,6 +672,59 @@ TEST(VpfController, RotationAroundAPersonOnlyForPeopleAheadWhenAsked)
   }
 }
 
+TEST(VpfController, StartsPassingAPersonAheadBeforeTheHumanCase)
+{
+  // A person 2 m ahead, beyond A0 (the default r_0 = 0.30 m): with
+  // human_pass_range_m, V_roth (eq. 10 form, human_pass_gain) turns the robot
+  // aside, toward the goal's side, while eq. 11 stays in its attraction case;
+  // nothing for someone beside, for an object, beyond the range, or without
+  // the option.
+  const double clearance = 2.0;
+  auto step = [&](double pass_range_m, hfr::ZoneClass decision, double clearance_m, double bearing_rad,
+                  const Vec2& goal) {
+    VpfParams params;
+    params.field.human_pass_range_m = pass_range_m;
+    VpfController c(params, robot());
+    hfr::Perception p = eightZones(0.0);
+    put(p, decision, robot().radius_m + clearance_m, bearing_rad);
+    return c.step(at(0.0, 0.0, 0.0, 0.0), goal, p, 0.0);
+  };
+  const VpfParams defaults;
+  const FieldParams& f = defaults.field;
+  for (const double goal_y : {4.0, -4.0})  // clearly on one side (rotation_hysteresis)
+  {
+    const double bearing = 0.1;
+    const VpfOutput out = step(2.8, hfr::ZoneClass::HUMAN, clearance, bearing, Vec2(6.0, goal_y));
+    SCOPED_TRACE("goal y " + std::to_string(goal_y));
+    EXPECT_EQ(out.vpf_case, VpfCase::ATTRACTION_ONLY);
+    EXPECT_EQ(out.human_clearance_m, INF);
+    EXPECT_NEAR(out.terms.v_rot_human.norm(),
+                repulsiveSpeed(f.human_pass_gain, clearance, f.human_decay_m, f.min_distance_m), EQ_TOL);
+    EXPECT_NEAR(out.terms.v_rot_human.dot(bearingUnit(bearing)), 0.0, EQ_TOL);  // tangential
+    EXPECT_GT(out.terms.v_rot_human.y() * goal_y, 0.0);                        // toward the goal's side
+    EXPECT_EQ(out.terms.v_rep_human, Vec2::Zero());
+  }
+  const Vec2 goal(6.0, 0.5);
+  EXPECT_EQ(step(0.0, hfr::ZoneClass::HUMAN, clearance, 0.0, goal).terms.v_rot_human, Vec2::Zero());
+  EXPECT_EQ(step(2.8, hfr::ZoneClass::HUMAN, clearance, PI / 2.0, goal).terms.v_rot_human, Vec2::Zero());
+  EXPECT_EQ(step(2.8, hfr::ZoneClass::OBJECT, clearance, 0.0, goal).terms.v_rot_human, Vec2::Zero());
+  EXPECT_EQ(step(2.8, hfr::ZoneClass::HUMAN, 2.9, 0.0, goal).terms.v_rot_human, Vec2::Zero());
+}
+
+TEST(VpfController, PassParamsAreValidated)
+{
+  for (const auto& bad : {std::make_pair(-0.1, 0.6), std::make_pair(2.8, 0.0), std::make_pair(2.8, 2.0)})
+  {
+    VpfParams params;
+    params.field.human_pass_range_m = bad.first;
+    params.field.human_pass_half_angle_rad = bad.second;
+    EXPECT_FALSE(params.validate().empty()) << bad.first << " " << bad.second;
+  }
+  VpfParams params;
+  params.field.human_pass_gain = -1.0;
+  EXPECT_FALSE(params.validate().empty());
+}
+
 TEST(VpfController, AStillPersonIsAnObstacleWithAWiderBerth)
 {
   // A zone fusion decided HUMAN only from its still-person memory, ahead-left:

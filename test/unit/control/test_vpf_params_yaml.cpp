@@ -25,7 +25,8 @@ TEST(VpfParamsYaml, ReadsNestedKeysAndKeepsDefaults)
   const YAML::Node root = YAML::Load(R"(
 vpf:
   goal_tolerance_m: 0.15
-  field: {human_gain: 0.9, obstacle_zone: {radius_m: 0.8, half_angle_rad: 2.0}}
+  field: {human_gain: 0.9, obstacle_zone: {radius_m: 0.8, half_angle_rad: 2.0}, human_pass_range_m: 2.5,
+          human_pass_gain: 2.0, human_pass_half_angle_rad: 0.5}
   human_zone: {zone: {radius_m: 0.35}}
   limits: {max_speed_m_s: 0.4}
   governor: {enabled: false, human_speed_m_s: 2.0}
@@ -39,6 +40,9 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.field.obstacle_gain, 0.5, EQ_TOL);  // default kept
   EXPECT_NEAR(p.field.obstacle_zone.radius_m, 0.8, EQ_TOL);
   EXPECT_NEAR(p.field.obstacle_zone.half_angle_rad, 2.0, EQ_TOL);
+  EXPECT_NEAR(p.field.human_pass_range_m, 2.5, EQ_TOL);
+  EXPECT_NEAR(p.field.human_pass_gain, 2.0, EQ_TOL);
+  EXPECT_NEAR(p.field.human_pass_half_angle_rad, 0.5, EQ_TOL);
   EXPECT_NEAR(p.human_zone.zone.radius_m, 0.35, EQ_TOL);
   EXPECT_NEAR(p.limits.max_speed_m_s, 0.4, EQ_TOL);
   EXPECT_FALSE(p.governor.enabled);

@@ -320,6 +320,60 @@ TEST(Unit, FusionCycleHoldEndsWhenTheEchoLeavesOrTimesOut)
   EXPECT_FALSE(out.perception.nearest_human.valid);
 }
 
+// A person ahead whose echo is lost for a few frames (a dropout, or the body
+// between two beams; the PIR silent, as PIRs miss) while the zone stays
+// HUMAN: with echo_hold_s the zone reports the last echo, moved into the
+// robot's current pose, until the hold runs out; without it the zone has no
+// echo and the nearest human is put at the zone's inner edge.
+TEST(Unit, FusionCycleHumanZoneKeepsItsLastEchoBriefly)
+{
+  // Hold, frames it must report the last echo (the zone is HUMAN for two).
+  for (const auto& [hold_s, frames_held] : {std::pair{0.0, 0}, std::pair{0.05, 1}, std::pair{0.12, 2}})
+  {
+    FusionParams params;
+    params.temporal.echo_hold_s = hold_s;
+    FusionCycle cycle(params, RobotConfig::reference());
+    FusionOutput out;
+    double t = 0.0, x = 0.0;
+    auto frame = [&](double range_m) {
+      SensorFrame f = emptyFrame(t);
+      f.stamp_s = t;
+      f.odom_valid = true;
+      f.odom_pose.x_m = x;
+      f.sonar_range_m[0] = range_m;
+      f.pir_triggered[0] = std::isfinite(range_m);
+      cycle.fuse(f, out);
+    };
+    // Driving at 0.4 m/s toward a person standing at x = 1.0; sonar 0 sits 0.2 m ahead of base_link.
+    for (int k = 0; k < 20; ++k, t += PERIOD_S, x += 0.02) frame(1.0 - 0.2 - x);
+    ASSERT_EQ(out.perception.zones[0].decision, ZoneClass::HUMAN);
+    const double last_echo_s = t - PERIOD_S;
+    int held = 0, expired = 0;
+    for (int k = 0; k < 5; ++k, t += PERIOD_S, x += 0.02)
+    {
+      frame(INF);
+      const ZoneReport& z = out.perception.zones[0];
+      if (z.decision != ZoneClass::HUMAN) break;  // the evidence itself let go
+      SCOPED_TRACE("hold " + std::to_string(hold_s) + " s, frame " + std::to_string(k));
+      if (t - last_echo_s <= hold_s + 1e-9)
+      {
+        ++held;
+        EXPECT_NEAR(z.range_m, 1.0 - x, 1e-9);  // where the person is, seen from here
+        EXPECT_NEAR(z.bearing_rad, 0.0, 1e-9);
+        EXPECT_NEAR(out.perception.nearest_human.range_m, z.range_m, 1e-9);
+      }
+      else
+      {
+        ++expired;
+        EXPECT_EQ(z.range_m, INF);
+        EXPECT_NEAR(out.perception.nearest_human.range_m, z.range_min_m, 1e-9);
+      }
+    }
+    EXPECT_EQ(held, frames_held) << "hold " << hold_s << " s";
+    EXPECT_EQ(held + expired, 2) << "hold " << hold_s << " s";
+  }
+}
+
 // A heat source in front of PIR 0: it fires every frame while sonar 0 sees
 // the zone free. The contradiction must never become a confident human.
 TEST(Unit, FusionCycleHeatSourceIsNeverAConfidentHuman)

@@ -52,6 +52,7 @@ TEST(Unit, FusionParamsValidateReportsEveryProblem)
   p.decision.human_threshold = 0.0;
   p.temporal.memory_time_constant_s = -1.0;
   p.temporal.hold_range_tolerance_m = 0.0;
+  p.temporal.echo_hold_s = -0.1;
   p.max_untrusted_zones = -1;
   const std::vector<std::string> e = p.validate();
   EXPECT_TRUE(mentions(e, "zones"));
@@ -60,6 +61,7 @@ TEST(Unit, FusionParamsValidateReportsEveryProblem)
   EXPECT_TRUE(mentions(e, "decision.human_threshold"));
   EXPECT_TRUE(mentions(e, "temporal.memory_time_constant_s"));
   EXPECT_TRUE(mentions(e, "temporal.hold_range_tolerance_m"));
+  EXPECT_TRUE(mentions(e, "temporal.echo_hold_s"));
   EXPECT_TRUE(mentions(e, "max_untrusted_zones"));
 }
 
@@ -115,7 +117,8 @@ fusion:
   motion: {enabled: true, history_s: 0.8, max_history_frames: 16, free_margin_m: 0.1, arc_samples: 7,
            min_free_cones: 3, hold_s: 0.5, hold_range_tolerance_m: 0.25}
   decision: {human_threshold: 0.55, conflict_threshold: 0.4, occupied_threshold: 0.45, not_human_threshold: 0.25, free_threshold: 0.6}
-  temporal: {mode: per_frame, memory_time_constant_s: 2.0, stationary_hold_s: 5.0, hold_range_tolerance_m: 0.2}
+  temporal: {mode: per_frame, memory_time_constant_s: 2.0, stationary_hold_s: 5.0, hold_range_tolerance_m: 0.2,
+             echo_hold_s: 0.4}
 )");
   const FusionParams p = config::loadFusionParams(root, "fusion.yaml");
   EXPECT_EQ(p.rule, CombinationRule::YAGER);
@@ -140,6 +143,7 @@ fusion:
   EXPECT_EQ(p.temporal.mode, TemporalMode::PER_FRAME);
   EXPECT_NEAR(p.temporal.memory_time_constant_s, 2.0, EXACT);
   EXPECT_NEAR(p.temporal.hold_range_tolerance_m, 0.2, EXACT);
+  EXPECT_NEAR(p.temporal.echo_hold_s, 0.4, EXACT);
 }
 
 TEST(Unit, FusionParamsYamlAbsentKeysKeepDefaults)
