@@ -81,6 +81,7 @@ void read(YamlReader& r, FusionParams& p)
   m.get("min_free_cones", p.motion.min_free_cones);
   m.get("hold_s", p.motion.hold_s);
   m.get("hold_range_tolerance_m", p.motion.hold_range_tolerance_m);
+  m.get("approach", p.motion.approach);
   m.finish();
 
   YamlReader d = r.child("decision");

@@ -13,6 +13,18 @@ constexpr uint8_t NOT_COMPUTED = 0, STILL = 1, MOVING = 2;
 // The outermost arc samples sit this share of the half beam width off the
 // axis: on the edge itself a point is in or out of an earlier cone by rounding.
 constexpr double ARC_EDGE_SHARE = 0.98;
+// The approach test: frames it needs, the closing beyond the sensor's own
+// motion it needs (8 sigma of the 1 cm range noise: the sum telescopes to
+// the first and last readings), the most the sonar may turn per frame (a
+// turning cone brings nearer parts of a slanted wall into view: each turn
+// also allows r * angle / tan(20 deg) of closing), and what one frame's
+// reading may do before it is another reflector.
+constexpr int APPROACH_MIN_STEPS = 3;
+constexpr double APPROACH_EXCESS_M = 0.08;
+constexpr double APPROACH_MAX_TURN_RAD = 0.01;
+constexpr double APPROACH_TURN_SLANT = 2.75;  // 1 / tan(20 deg)
+constexpr double APPROACH_NOISE_M = 0.03;
+constexpr double APPROACH_MAX_STEP_M = 0.15;
 
 }  // namespace
 
@@ -105,6 +117,8 @@ void MotionCue::update(double stamp_s, bool odom_valid, const Pose2& odom_pose,
     const SonarReading& r = readings[i];
     Cone& c = cones_[current_slot_ * n + i];
     c.valid = r.kind != SonarReadingKind::FAULT;
+    c.echo = r.kind == SonarReadingKind::ECHO;
+    c.range_m = r.range_m;
     state_[i] = (r.kind == SonarReadingKind::ECHO) ? NOT_COMPUTED : STILL;
     if (!c.valid) continue;
     c.origin = odom_pose.toParent(Vec2(s.x_m, s.y_m));
@@ -113,6 +127,32 @@ void MotionCue::update(double stamp_s, bool odom_valid, const Pose2& odom_pose,
   }
   stamps_[current_slot_] = stamp_s;
   current_valid_ = true;
+}
+
+bool MotionCue::approaching(std::size_t i) const
+{
+  const std::size_t n = sonars_.size(), slots = stamps_.size();
+  const Cone* later = &cones_[current_slot_ * n + i];
+  double path_m = 0.0, oldest_range_m = later->range_m;
+  int steps = 0;
+  for (std::size_t back = 1; back < slots; ++back)
+  {
+    const std::size_t slot = (current_slot_ + slots - back) % slots;
+    if (std::isnan(stamps_[slot])) break;
+    const Cone& c = cones_[slot * n + i];
+    if (!c.valid || !c.echo) break;
+    const double turn_rad = std::acos(std::min(1.0, c.dir.dot(later->dir)));
+    if (turn_rad > APPROACH_MAX_TURN_RAD) break;
+    const double moved_m = (later->origin - c.origin).norm() + APPROACH_TURN_SLANT * c.range_m * turn_rad;
+    const double closed_m = c.range_m - later->range_m;
+    if (closed_m < -APPROACH_NOISE_M || closed_m > APPROACH_MAX_STEP_M + moved_m) break;  // another reflector
+    path_m += moved_m;
+    oldest_range_m = c.range_m;
+    later = &c;
+    ++steps;
+  }
+  return steps >= APPROACH_MIN_STEPS && (oldest_range_m - cones_[current_slot_ * n + i].range_m) - path_m >=
+                                            APPROACH_EXCESS_M;
 }
 
 bool MotionCue::moving(std::size_t i)
@@ -132,7 +172,7 @@ bool MotionCue::moving(std::size_t i)
       const double a = step * ((j + 1) / 2) * ((j % 2) ? 1.0 : -1.0);
       all_free = seenFree(c.origin + range_m * Pose2{0.0, 0.0, a}.rotateToParent(c.dir));
     }
-    state_[i] = all_free ? MOVING : STILL;
+    state_[i] = (all_free || (params_.approach && approaching(i))) ? MOVING : STILL;
   }
   return state_[i] == MOVING;
 }

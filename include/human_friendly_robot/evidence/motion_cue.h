@@ -60,6 +60,15 @@ struct MotionCueParams
   /// enough, and a PIR must not hand its evidence back to the walls between.
   double hold_s = 1.0;
   double hold_range_tolerance_m = 0.3;
+  /// True: an echo is also MOVING when, over the last frames (at least 3,
+  /// while the sonar turned by at most 0.01 rad per frame and its range did
+  /// not jump), its range closed by 0.08 m more than the sonar itself moved:
+  /// no static reflector comes nearer faster than the sensor moves toward
+  /// it (plus what the small turn can bring into view). It works while the
+  /// robot drives straight at someone, where the arc test above needs
+  /// earlier cones to have covered the echo's place. Off by default;
+  /// measured in docs/benchmark.md ("Fourth round").
+  bool approach = false;
 
   /// Every problem, one sentence each starting with @p prefix; empty when valid.
   std::vector<std::string> validate(const std::string& prefix) const;
@@ -91,7 +100,12 @@ private:
     Vec2 dir;               ///< unit axis in odom
     double free_m = 0.0;    ///< free up to here along any ray of the cone [m] (echo range - margin, or max range)
     bool valid = false;     ///< false: fault
+    bool echo = false;      ///< the reading was an echo
+    double range_m = 0.0;   ///< its range [m]
   };
+
+  /// The approach test (MotionCueParams::approach) for sonar @p i.
+  bool approaching(std::size_t i) const;
 
   bool seenFree(const Vec2& p_odom) const;
 

@@ -115,7 +115,7 @@ fusion:
   pir: {triggered_human_mass: 0.6, silent_not_human_mass: 0.2, reliability: 0.85, attribute_to_echo_zones: false,
         share_among_echo_zones: true}
   motion: {enabled: true, history_s: 0.8, max_history_frames: 16, free_margin_m: 0.1, arc_samples: 7,
-           min_free_cones: 3, hold_s: 0.5, hold_range_tolerance_m: 0.25}
+           min_free_cones: 3, hold_s: 0.5, hold_range_tolerance_m: 0.25, approach: true}
   decision: {human_threshold: 0.55, conflict_threshold: 0.4, occupied_threshold: 0.45, not_human_threshold: 0.25, free_threshold: 0.6}
   temporal: {mode: per_frame, memory_time_constant_s: 2.0, stationary_hold_s: 5.0, hold_range_tolerance_m: 0.2,
              echo_hold_s: 0.4}
@@ -138,6 +138,7 @@ fusion:
   EXPECT_EQ(p.motion.min_free_cones, 3);
   EXPECT_NEAR(p.motion.hold_s, 0.5, EXACT);
   EXPECT_NEAR(p.motion.hold_range_tolerance_m, 0.25, EXACT);
+  EXPECT_TRUE(p.motion.approach);
   EXPECT_NEAR(p.decision.free_threshold, 0.6, EXACT);
   EXPECT_NEAR(p.decision.conflict_threshold, 0.4, EXACT);
   EXPECT_EQ(p.temporal.mode, TemporalMode::PER_FRAME);

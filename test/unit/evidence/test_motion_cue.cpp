@@ -71,12 +71,17 @@ TEST(MotionCue, WallsNeverMoveWhateverTheRobotDoes)
   // Drive along a wall, then curve towards it and turn on the spot: every
   // echo comes from the wall, so none may be MOVING. Range noise as in the
   // simulator (1 cm) and 1 % dropouts (no echo) are included.
+  // Also with the approach test alone (the arc test made unpassable).
+  for (const bool approach_only : {false, true})
   for (unsigned seed = 1; seed <= 10; ++seed)
   {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.01);
   std::bernoulli_distribution dropout(0.01);
-  MotionCue cue(enabled(), robot.sonars);
+  MotionCueParams params = enabled();
+  params.approach = approach_only;
+  if (approach_only) params.min_free_cones = 1000;
+  MotionCue cue(params, robot.sonars);
   Pose2 pose{0.0, 0.0, 0.1 * seed - 0.5};  // different approach angles
   int echoes = 0;
   for (int k = 0; k < 200; ++k)
@@ -100,7 +105,8 @@ TEST(MotionCue, WallsNeverMoveWhateverTheRobotDoes)
     {
       if (!std::isfinite(ranges[i])) continue;
       ++echoes;
-      EXPECT_FALSE(cue.moving(i)) << "seed " << seed << ", sonar " << i << " at t = " << t << " s";
+      EXPECT_FALSE(cue.moving(i)) << "seed " << seed << ", sonar " << i << " at t = " << t << " s"
+                                  << (approach_only ? ", approach test" : "");
     }
   }
   EXPECT_GT(echoes, 100) << "seed " << seed;  // the wall was seen throughout
@@ -128,6 +134,48 @@ TEST(MotionCue, APersonWalkingTowardsTheRobotMoves)
   // 0.06 m of free margin at 0.6 m/s, and two earlier frames: a few frames.
   EXPECT_GE(first_moving, 2);
   EXPECT_LE(first_moving, 6);
+}
+
+TEST(MotionCue, AnEchoClosingFasterThanTheRobotDrivesMoves)
+{
+  // The robot drives at 0.4 m/s at a person walking at it at 0.5 m/s, with
+  // 1 cm range noise; only the approach test can pass (the arc test is made
+  // unpassable). A wall the robot drives at the same way is not moving.
+  const RobotConfig robot = RobotConfig::reference();
+  for (const bool approach : {true, false})
+    for (const bool person : {true, false})
+    {
+      std::mt19937 rng(3);
+      std::normal_distribution<double> noise(0.0, 0.01);
+      MotionCueParams params = enabled();
+      params.approach = approach;
+      params.min_free_cones = 1000;
+      MotionCue cue(params, robot.sonars);
+      Pose2 pose;
+      int first_moving = -1;
+      for (int k = 0; k < 30; ++k)
+      {
+        pose.x_m = 0.4 * k * PERIOD_S;
+        const Vec2 body(3.0 - 0.5 * k * PERIOD_S, 0.05);
+        std::vector<double> ranges;
+        for (const SonarConfig& s : robot.sonars)
+          ranges.push_back(person ? rangeToDisc(s, pose, body, 0.25) : rangeToWall(s, Pose2{-pose.y_m, pose.x_m, PI / 2.0}, 3.0));
+        ASSERT_TRUE(std::isfinite(ranges[0]));
+        ranges[0] += noise(rng);
+        cue.update(k * PERIOD_S, true, pose, read(robot, ranges));
+        if (cue.moving(0) && first_moving < 0) first_moving = k;
+      }
+      SCOPED_TRACE(std::string(approach ? "approach test" : "no approach test") + (person ? ", person" : ", wall"));
+      if (approach && person)
+      {
+        EXPECT_GE(first_moving, 3);  // three steps of history at least
+        EXPECT_LE(first_moving, 6);  // 0.08 m beyond the robot's own 0.02 m per frame
+      }
+      else
+      {
+        EXPECT_EQ(first_moving, -1);
+      }
+    }
 }
 
 TEST(MotionCue, NothingMovesWithoutOdometryOrWhenDisabled)
