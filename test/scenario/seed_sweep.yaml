@@ -10,7 +10,7 @@ min_passed:
   command_loss: 20
   crossing: 20
   goal_near_wall: 20
-  head_on_corridor: 1     # seed 11 only, at 0.202 m clearance: luck, not a pass (docs/benchmark.md)
+  head_on_corridor: 1     # seed 30 only (0.23 m); the others 0.15-0.19 m < 0.20 m: walls decided HUMAN (docs/benchmark.md)
   heat_decoy: 20
   person_stops_in_path: 20 # 0 without fusion's still-person memory
   pir_miss: 20
