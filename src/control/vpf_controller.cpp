@@ -439,11 +439,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     out.vpf_case = VpfCase::HUMAN;
     humanTerms(human, goal_local, perception, now_s, t);
   }
-  else
-  {
-    passTerm(perception, goal_local, now_s, t);
-  }
-  if (!human.valid && obstacle.valid)
+  else if (obstacle.valid)
   {
     out.vpf_case = VpfCase::OBSTACLE;
     if (params_.gnron.enabled && d_goal < params_.gnron.influence_m)
@@ -460,6 +456,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     t.v_rot = out.gnron_scale * rotationalVelocity(f.rotation_gain, obstacle.clearance_m, obstacle.bearing_rad,
                                                    f.obstacle_decay_m, f.min_distance_m, side);  // V_rot, eq. 10
   }
+  // Beyond the paper: start going round a person ahead before they reach A0.
+  if (!human.valid) passTerm(perception, goal_local, now_s, t);
 
   // Escape (beyond the paper): the attraction that led into the trap is
   // replaced by motion along the nearest obstacle (or across the goal line).

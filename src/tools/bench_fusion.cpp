@@ -102,7 +102,8 @@ int main(int argc, char** argv)
   const FusionParams params;
   const Stats c = timeCycles(params, frames, samples, false, sink);
   FusionParams tracking = params;
-  tracking.temporal.track_still_people = true;
+  tracking.temporal.track_still_people = true;  // and the echo hold: config/fusion.yaml's settings
+  tracking.temporal.echo_hold_s = 0.3;
   const Stats ct = timeCycles(tracking, frames, samples, true, sink);
 
   // Two sonar/PIR-like sources, varied so the compiler cannot fold them.
@@ -127,7 +128,7 @@ int main(int argc, char** argv)
   std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s): median %.0f ns, p99 %.0f ns  [target median <= %.0f ns: %s]\n",
               hfr::evidence::toString(params.temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS,
               c.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
-  std::printf("the same with still-person tracking (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
+  std::printf("the same with still-person tracking and echo hold (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
               ct.median_ns, ct.p99_ns, ct.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
   std::printf("two-source Dempster combination (mean of %d per sample): median %.1f ns, p99 %.1f ns\n",
               COMBINE_BATCH, d.median_ns, d.p99_ns);

@@ -49,9 +49,9 @@ enum class StopReason : uint8_t
 /// Which row of eq. (11) produced V_sum.
 enum class VpfCase : uint8_t
 {
-  ATTRACTION_ONLY = 0,  ///< V_a (nothing in A0 or A1)
+  ATTRACTION_ONLY = 0,  ///< V_a (nothing in A0 or A1; + V_roth of a person ahead, FieldParams::human_pass_range_m)
   HUMAN = 1,            ///< V_a + V_reph + V_roth: a human in A0 (obstacle terms suppressed)
-  OBSTACLE = 2,         ///< V_a + V_rep + V_rot: an obstacle in A1, no human in A0
+  OBSTACLE = 2,         ///< V_a + V_rep + V_rot: an obstacle in A1, no human in A0 (+ that V_roth)
 };
 
 /// The velocity terms of one step, in base_link [m/s]. Suppressed terms are zero.
@@ -61,7 +61,7 @@ struct VpfTerms
   Vec2 v_rep = Vec2::Zero();        ///< V_rep, eq. 8 (after GNRON scaling)
   Vec2 v_rep_human = Vec2::Zero();  ///< V_rephuman, eq. 9 (summed over distinct people with field.sum_human_terms)
   Vec2 v_rot = Vec2::Zero();        ///< V_rot, eq. 10 (after GNRON scaling)
-  Vec2 v_rot_human = Vec2::Zero();  ///< V_roth, eq. 10 for the human
+  Vec2 v_rot_human = Vec2::Zero();  ///< V_roth, eq. 10 for the human (also outside A0: FieldParams::human_pass_range_m)
   Vec2 v_escape = Vec2::Zero();     ///< escape term replacing V_a while escaping
   Vec2 v_sum = Vec2::Zero();        ///< V_sum, eq. 11
 };
