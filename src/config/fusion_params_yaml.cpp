@@ -70,6 +70,7 @@ void read(YamlReader& r, FusionParams& p)
   q.get("reliability", p.pir.reliability);
   q.get("attribute_to_echo_zones", p.pir.attribute_to_echo_zones);
   q.get("share_among_echo_zones", p.pir.share_among_echo_zones);
+  q.get("planar_tolerance_m", p.pir.planar_tolerance_m);
   q.finish();
 
   YamlReader m = r.child("motion");

@@ -23,6 +23,8 @@ constexpr double STILL_PERSON_DEPTH_M = 0.3;
 // motion (the robot covers 0.03 m and 0.1 rad in a 0.05 s frame).
 constexpr double MAX_ODOM_STEP_M = 0.5;
 constexpr double MAX_ODOM_TURN_RAD = 1.0;
+// Wall normals tried by the planar test (PirModelParams::planar_tolerance_m): 5 deg apart.
+constexpr int PLANAR_NORMALS = 72;
 
 std::vector<ZoneSensors> buildSensors(const FusionParams& params, const RobotConfig& robot)
 {
@@ -133,6 +135,19 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   zone_arc_.resize(params_.zones.size());
   pir_explained_.resize(robot_.pirs.size());
   zone_moving_.resize(params_.zones.size());
+  zone_planar_.resize(params_.zones.size());
+  pir_unplanar_.resize(robot_.pirs.size());
+  // Per sonar and wall normal: cos of the angle from the normal to the
+  // cone's ray nearest to it (<= 0: the cone cannot see that wall) and the
+  // sonar's offset along the normal.
+  for (const SonarConfig& so : robot_.sonars)
+    for (int k = 0; k < PLANAR_NORMALS; ++k)
+    {
+      const double phi = 2.0 * PI * k / PLANAR_NORMALS;
+      const double off = std::max(0.0, std::fabs(angleDiff(phi, so.yaw_rad)) - 0.5 * so.fov_rad);
+      planar_cos_.push_back(off < 0.5 * PI - 0.2 ? std::cos(off) : 0.0);
+      planar_ns_.push_back(std::cos(phi) * so.x_m + std::sin(phi) * so.y_m);
+    }
   pir_sees_moving_.resize(robot_.pirs.size());
   sources_.reserve(robot_.sonars.size() + robot_.pirs.size());
   anchors_.reserve(params_.zones.size());
@@ -228,6 +243,45 @@ void FusionCycle::holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMem
   const Vec2 p = mem.echo_in_odom ? frame.odom_pose.toLocal(mem.echo_point_m) : mem.echo_point_m;
   report.range_m = p.norm();
   report.bearing_rad = std::atan2(p.y(), p.x());
+}
+
+void FusionCycle::markPlanar()
+{
+  const std::size_t n = zone_has_echo_.size();
+  std::fill(zone_planar_.begin(), zone_planar_.end(), 0);
+  std::fill(pir_unplanar_.begin(), pir_unplanar_.end(), 0);
+  const double tol = params_.pir.planar_tolerance_m;
+  if (tol > 0.0 && n >= 3)
+  {
+    // Three neighbouring echoes that one straight wall explains (each the
+    // nearest hit of that wall within its cone) are that wall.
+    for (std::size_t b = 0; b < n; ++b)
+    {
+      const std::size_t a = (b + n - 1) % n, c = (b + 1) % n;
+      const int sa = zone_echo_sonar_[a], sb = zone_echo_sonar_[b], sc = zone_echo_sonar_[c];
+      if (sa < 0 || sb < 0 || sc < 0) continue;
+      const double ra = zone_echo_range_m_[a], rb = zone_echo_range_m_[b], rc = zone_echo_range_m_[c];
+      const double* ca = &planar_cos_[static_cast<std::size_t>(sa) * PLANAR_NORMALS];
+      const double* cb = &planar_cos_[static_cast<std::size_t>(sb) * PLANAR_NORMALS];
+      const double* cc = &planar_cos_[static_cast<std::size_t>(sc) * PLANAR_NORMALS];
+      const double* na = &planar_ns_[static_cast<std::size_t>(sa) * PLANAR_NORMALS];
+      const double* nb = &planar_ns_[static_cast<std::size_t>(sb) * PLANAR_NORMALS];
+      const double* nc = &planar_ns_[static_cast<std::size_t>(sc) * PLANAR_NORMALS];
+      for (int k = 0; k < PLANAR_NORMALS; ++k)
+      {
+        if (!(ca[k] > 0.0 && cb[k] > 0.0 && cc[k] > 0.0)) continue;
+        const double d = rb * cb[k] + nb[k];  // the wall n.x = d that sonar b's echo puts there
+        if (std::fabs((d - na[k]) / ca[k] - ra) <= tol && std::fabs((d - nc[k]) / cc[k] - rc) <= tol)
+        {
+          zone_planar_[a] = zone_planar_[b] = zone_planar_[c] = 1;
+          break;
+        }
+      }
+    }
+  }
+  for (std::size_t z = 0; z < n; ++z)
+    if (zone_has_echo_[z] && !zone_planar_[z])
+      for (const PirFootprint& f : zone_sensors_[z].pirs) ++pir_unplanar_[f.pir];
 }
 
 void FusionCycle::updateMoved(std::size_t zone, double stamp_s, double range_m)
@@ -480,6 +534,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
         if (zone_moving_[z]) pir_sees_moving_[f.pir] = 1;
       }
   }
+  markPlanar();
 
   for (std::size_t z = 0; z < n_zones; ++z)
   {
@@ -533,7 +588,8 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
         // The warm body is in a zone of this PIR's view that reflects sound,
         // and if one of those echoes moved, in a zone whose echo moved.
         if (params_.pir.attribute_to_echo_zones && pir_explained_[f.pir] &&
-            (!zone_has_echo_[z] || (pir_sees_moving_[f.pir] && !zone_moving_[z])))
+            (!zone_has_echo_[z] || (pir_sees_moving_[f.pir] && !zone_moving_[z]) ||
+             (zone_planar_[z] && pir_unplanar_[f.pir] > 0)))
           continue;
         // Without a moving echo the warm body is in one of the PIR's echo zones,
         // not in each: the evidence is shared among them.

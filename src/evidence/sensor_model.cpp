@@ -45,6 +45,8 @@ std::vector<std::string> PirModelParams::validate(const std::string& prefix) con
   checkUnit(triggered_human_mass, prefix + "triggered_human_mass", e);
   checkUnit(silent_not_human_mass, prefix + "silent_not_human_mass", e);
   checkUnit(reliability, prefix + "reliability", e);
+  if (!(std::isfinite(planar_tolerance_m) && planar_tolerance_m >= 0.0))
+    e.push_back(prefix + "planar_tolerance_m must be finite and >= 0 m");
   return e;
 }
 

@@ -183,6 +183,8 @@ private:
   void holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMemory& mem) const;
   /// Extends this frame's zone_moving_[zone] by the zone's recent motion
   /// (MotionCueParams::hold_s) and records it.
+  /// Fills zone_planar_ and pir_unplanar_ (PirModelParams::planar_tolerance_m).
+  void markPlanar();
   void updateMoved(std::size_t zone, double stamp_s, double range_m);
   /// A valid, triggered PIR of @p frame sees @p zone (only then is its motion asked).
   bool triggeredPirSees(std::size_t zone, const SensorFrame& frame) const;
@@ -210,6 +212,9 @@ private:
   double odom_cos_ = 1.0, odom_sin_ = 0.0; ///< this frame's odom yaw, for echoArc
   std::vector<uint8_t> pir_explained_;
   std::vector<uint8_t> zone_moving_;
+  std::vector<uint8_t> zone_planar_;   ///< the zone's echo lies on a line with its neighbours' (a wall)
+  std::vector<int> pir_unplanar_;      ///< echo zones in each PIR's view that are not planar
+  std::vector<double> planar_cos_, planar_ns_;  ///< per sonar and wall normal (markPlanar)
   std::vector<uint8_t> pir_sees_moving_;
   std::vector<MassFunction> sources_;
 };

@@ -65,6 +65,16 @@ struct PirModelParams
   /// them, not in each. False (the default; measured with
   /// MotionCueParams::enabled): each gets all of it.
   bool share_among_echo_zones = false;
+  /// > 0: when one straight wall explains the echoes of a zone and of its two
+  /// neighbours (each echo the nearest hit of that wall within its sonar's
+  /// cone, to within this [m]; wall normals tried 5 deg apart), the three
+  /// zones get no evidence from a triggered PIR whose view also holds an
+  /// echo zone no wall explains: the warm mover is not the wall beside it.
+  /// 0 (the default) = off. Measured in docs/benchmark.md ("Fourth round"):
+  /// head_on_corridor 1 -> 20 of 20 seeds, fewer contacts on the suites,
+  /// but the paper's scenario 16 -> 10 (its wall is a box whose end only two
+  /// sonars see).
+  double planar_tolerance_m = 0.0;
 
   /// Every problem, one sentence each starting with @p prefix; empty when valid.
   std::vector<std::string> validate(const std::string& prefix) const;
