@@ -71,6 +71,7 @@ void read(YamlReader& r, FusionParams& p)
   q.get("attribute_to_echo_zones", p.pir.attribute_to_echo_zones);
   q.get("share_among_echo_zones", p.pir.share_among_echo_zones);
   q.get("planar_tolerance_m", p.pir.planar_tolerance_m);
+  q.get("new_echo_margin_s", p.pir.new_echo_margin_s);
   q.finish();
 
   YamlReader m = r.child("motion");

@@ -25,6 +25,11 @@ constexpr double MAX_ODOM_STEP_M = 0.5;
 constexpr double MAX_ODOM_TURN_RAD = 1.0;
 // Wall normals tried by the planar test (PirModelParams::planar_tolerance_m): 5 deg apart.
 constexpr int PLANAR_NORMALS = 72;
+// The new-echo rule (PirModelParams::new_echo_margin_s): a PIR silent this
+// long starts a new firing; a zone echo that moves more than this between
+// frames is another thing.
+constexpr double NEW_ECHO_PIR_GAP_S = 0.5;
+constexpr double NEW_ECHO_MAX_STEP_M = 0.2;
 
 std::vector<ZoneSensors> buildSensors(const FusionParams& params, const RobotConfig& robot)
 {
@@ -135,6 +140,9 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   zone_arc_.resize(params_.zones.size());
   pir_explained_.resize(robot_.pirs.size());
   zone_moving_.resize(params_.zones.size());
+  pir_new_echoes_.resize(robot_.pirs.size());
+  pir_since_s_.assign(robot_.pirs.size(), -std::numeric_limits<double>::infinity());
+  pir_last_fired_s_.assign(robot_.pirs.size(), -std::numeric_limits<double>::infinity());
   zone_planar_.resize(params_.zones.size());
   pir_unplanar_.resize(robot_.pirs.size());
   // Per sonar and wall normal: cos of the angle from the normal to the
@@ -183,6 +191,8 @@ std::vector<std::string> FusionCycle::problems(const FusionParams& params, const
 void FusionCycle::reset()
 {
   for (ZoneMemory& m : memory_) m = ZoneMemory{};
+  std::fill(pir_since_s_.begin(), pir_since_s_.end(), -std::numeric_limits<double>::infinity());
+  std::fill(pir_last_fired_s_.begin(), pir_last_fired_s_.end(), -std::numeric_limits<double>::infinity());
   motion_.clear();
   anchors_.clear();
   if (free_space_) free_space_->clear();
@@ -243,6 +253,12 @@ void FusionCycle::holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMem
   const Vec2 p = mem.echo_in_odom ? frame.odom_pose.toLocal(mem.echo_point_m) : mem.echo_point_m;
   report.range_m = p.norm();
   report.bearing_rad = std::atan2(p.y(), p.x());
+}
+
+bool FusionCycle::newEcho(std::size_t zone, int pir) const
+{
+  const double margin = params_.pir.new_echo_margin_s;
+  return margin > 0.0 && memory_[zone].echo_since_s >= pir_since_s_[static_cast<std::size_t>(pir)] - margin;
 }
 
 void FusionCycle::markPlanar()
@@ -492,9 +508,16 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
   for (std::size_t j = 0; j < n_pirs; ++j)
   {
     pir_ok_[j] = frame.pir_valid.empty() || frame.pir_valid[j] != 0;
+    if (pir_ok_[j] && frame.pir_triggered[j])
+    {
+      // A firing that follows a silence (misses of a PIR that keeps seeing someone do not count).
+      if (!(frame.stamp_s - pir_last_fired_s_[j] <= NEW_ECHO_PIR_GAP_S)) pir_since_s_[j] = frame.stamp_s;
+      pir_last_fired_s_[j] = frame.stamp_s;
+    }
     if (!pir_ok_[j]) diag.pir_fault_mask |= 1u << j;
     pir_explained_[j] = 0;
     pir_sees_moving_[j] = 0;
+    pir_new_echoes_[j] = 0;
   }
 
   // Nearest echo per zone, and which triggered PIRs an echo can explain.
@@ -525,6 +548,14 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       }
     }
     updateMoved(z, frame.stamp_s, r.range_m);
+    {
+      // The zone's echo is one thing since echo_since_s while it stays and does not jump.
+      ZoneMemory& mem = memory_[z];
+      const bool same = std::isfinite(r.range_m) && std::isfinite(mem.last_range_m) &&
+                        std::fabs(r.range_m - mem.last_range_m) <= NEW_ECHO_MAX_STEP_M;
+      if (std::isfinite(r.range_m) && !same) mem.echo_since_s = frame.stamp_s;
+      mem.last_range_m = r.range_m;
+    }
     if (track_still && zone_echo_sonar_[z] >= 0)
       zone_arc_[z] = echoArc(zone_echo_sonar_[z], zone_echo_range_m_[z], frame.odom_pose);
     if (zone_has_echo_[z])
@@ -532,6 +563,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       {
         ++pir_explained_[f.pir];
         if (zone_moving_[z]) pir_sees_moving_[f.pir] = 1;
+        if (newEcho(z, f.pir)) ++pir_new_echoes_[f.pir];
       }
   }
   markPlanar();
@@ -589,7 +621,8 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
         // and if one of those echoes moved, in a zone whose echo moved.
         if (params_.pir.attribute_to_echo_zones && pir_explained_[f.pir] &&
             (!zone_has_echo_[z] || (pir_sees_moving_[f.pir] && !zone_moving_[z]) ||
-             (zone_planar_[z] && pir_unplanar_[f.pir] > 0)))
+             (zone_planar_[z] && pir_unplanar_[f.pir] > 0) ||
+             (pir_new_echoes_[f.pir] > 0 && !newEcho(z, f.pir))))
           continue;
         // Without a moving echo the warm body is in one of the PIR's echo zones,
         // not in each: the evidence is shared among them.

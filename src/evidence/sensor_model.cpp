@@ -47,6 +47,8 @@ std::vector<std::string> PirModelParams::validate(const std::string& prefix) con
   checkUnit(reliability, prefix + "reliability", e);
   if (!(std::isfinite(planar_tolerance_m) && planar_tolerance_m >= 0.0))
     e.push_back(prefix + "planar_tolerance_m must be finite and >= 0 m");
+  if (!(std::isfinite(new_echo_margin_s) && new_echo_margin_s >= 0.0))
+    e.push_back(prefix + "new_echo_margin_s must be finite and >= 0 s");
   return e;
 }
 

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,8 @@ private:
     bool echo_in_odom = false;     ///< echo_point_m is in odom (else base_link)
     Vec2 echo_point_m = Vec2::Zero();  ///< the last echo (TemporalParams::echo_hold_s) [m]
     double echo_s = 0.0;           ///< when [s]
+    double last_range_m = std::numeric_limits<double>::infinity();  ///< the zone's echo last frame [m]
+    double echo_since_s = 0.0;     ///< when the zone's current echo began [s]
   };
 
   /// Where an echo may have come from: points across its beam's arc, in odom [m].
@@ -185,6 +188,8 @@ private:
   /// (MotionCueParams::hold_s) and records it.
   /// Fills zone_planar_ and pir_unplanar_ (PirModelParams::planar_tolerance_m).
   void markPlanar();
+  /// Did @p zone's echo begin no earlier than new_echo_margin_s before @p pir's firing?
+  bool newEcho(std::size_t zone, int pir) const;
   void updateMoved(std::size_t zone, double stamp_s, double range_m);
   /// A valid, triggered PIR of @p frame sees @p zone (only then is its motion asked).
   bool triggeredPirSees(std::size_t zone, const SensorFrame& frame) const;
@@ -212,6 +217,9 @@ private:
   double odom_cos_ = 1.0, odom_sin_ = 0.0; ///< this frame's odom yaw, for echoArc
   std::vector<uint8_t> pir_explained_;
   std::vector<uint8_t> zone_moving_;
+  std::vector<int> pir_new_echoes_;     ///< echo zones in each PIR's view that began with or after its firing
+  std::vector<double> pir_since_s_;     ///< when each PIR's current firing began [s]
+  std::vector<double> pir_last_fired_s_;
   std::vector<uint8_t> zone_planar_;   ///< the zone's echo lies on a line with its neighbours' (a wall)
   std::vector<int> pir_unplanar_;      ///< echo zones in each PIR's view that are not planar
   std::vector<double> planar_cos_, planar_ns_;  ///< per sonar and wall normal (markPlanar)

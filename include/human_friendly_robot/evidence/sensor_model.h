@@ -75,6 +75,16 @@ struct PirModelParams
   /// but the paper's scenario 16 -> 10 (its wall is a box whose end only two
   /// sonars see).
   double planar_tolerance_m = 0.0;
+  /// > 0: a triggered PIR's evidence goes only to the echo zones in its view
+  /// whose echo began at most this long before the PIR started firing (a
+  /// walker enters the sonars' and the PIRs' 3 m together; a wall was there
+  /// long before), when there is such a zone [s]. An echo "begins" when it
+  /// appears or jumps by more than 0.2 m between frames; a firing begins
+  /// after 0.5 s of silence. 0 (the default) = off. Measured in
+  /// docs/benchmark.md ("Fourth round"): with 2-3 s the paper's scenario 16
+  /// -> 19 of 20 and head_on_corridor 1 -> 10-11, but more contacts on
+  /// suite 99.
+  double new_echo_margin_s = 0.0;
 
   /// Every problem, one sentence each starting with @p prefix; empty when valid.
   std::vector<std::string> validate(const std::string& prefix) const;

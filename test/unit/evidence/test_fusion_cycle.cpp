@@ -374,57 +374,73 @@ TEST(Unit, FusionCycleHumanZoneKeepsItsLastEchoBriefly)
   }
 }
 
-// A 3 m corridor (walls y = +-1.5 m) and a person 2.8 m ahead who triggers
-// the front PIR, whose 100 deg view also holds the walls at +-45 deg. With
-// planar_tolerance_m the walls (three neighbouring echoes one straight line
-// explains) get none of the PIR's evidence: only the person's zone is
-// HUMAN. Without it the walls ahead-left and ahead-right are HUMAN too.
-TEST(Unit, FusionCycleWallsBesideAPersonAreNotHuman)
+/// Sonar @p s's range in a 3 m corridor (walls y = +-1.5 m, the robot at the
+/// origin facing along it) with a person (0.25 m radius) at @p person_m, over
+/// 61 rays across the cone; +inf beyond its range.
+double corridorRange(const SonarConfig& s, const Vec2& person_m)
+{
+  double best = INF;
+  for (int k = 0; k <= 60; ++k)
+  {
+    const double a = s.yaw_rad + s.fov_rad * (k / 60.0 - 0.5);
+    const Vec2 o(s.x_m, s.y_m), d(std::cos(a), std::sin(a));
+    if (std::fabs(d.y()) > 1e-9) best = std::min(best, ((d.y() > 0.0 ? 1.5 : -1.5) - o.y()) / d.y());
+    const Vec2 oc = person_m - o;
+    const double along = oc.dot(d), h2 = oc.squaredNorm() - along * along;
+    if (along > 0.0 && h2 <= 0.0625) best = std::min(best, along - std::sqrt(0.0625 - h2));
+  }
+  return best <= s.max_range_m ? best : INF;
+}
+
+/// Runs @p frames frames of a person walking down that corridor at the robot
+/// at 0.5 m/s from @p start_x_m, the front PIR firing while they are within
+/// its 3 m; true when the walls ahead-left and ahead-right (zones 1 and 7)
+/// end up HUMAN. Zone 0 (the person) must be HUMAN.
+bool corridorWallsHuman(const FusionParams& params, double start_x_m, int frames)
 {
   const RobotConfig robot = RobotConfig::reference();
-  auto range = [&](const SonarConfig& s, const Vec2& person) {
-    double best = INF;
-    for (int k = 0; k <= 60; ++k)
-    {
-      const double a = s.yaw_rad + s.fov_rad * (k / 60.0 - 0.5);
-      const Vec2 o(s.x_m, s.y_m), d(std::cos(a), std::sin(a));
-      if (std::fabs(d.y()) > 1e-9) best = std::min(best, ((d.y() > 0.0 ? 1.5 : -1.5) - o.y()) / d.y());
-      const Vec2 oc = person - o;
-      const double along = oc.dot(d), h2 = oc.squaredNorm() - along * along;
-      if (along > 0.0 && h2 <= 0.0625) best = std::min(best, along - std::sqrt(0.0625 - h2));
-    }
-    return best <= s.max_range_m ? best : INF;
-  };
-  for (const double tolerance_m : {0.0, 0.05})
+  FusionCycle cycle(params, robot);
+  FusionOutput out;
+  for (int k = 0; k < frames; ++k)
   {
-    FusionParams params;
-    params.pir.planar_tolerance_m = tolerance_m;
-    FusionCycle cycle(params, robot);
-    FusionOutput out;
-    for (int k = 0; k < 20; ++k)
-    {
-      SensorFrame f = emptyFrame(k * PERIOD_S);
-      const Vec2 person(3.0 - 0.5 * k * PERIOD_S, 0.0);  // walking at the robot
-      for (std::size_t i = 0; i < robot.sonars.size(); ++i) f.sonar_range_m[i] = range(robot.sonars[i], person);
-      f.pir_triggered[0] = true;
-      cycle.fuse(f, out);
-    }
-    SCOPED_TRACE("planar_tolerance_m " + std::to_string(tolerance_m));
-    ASSERT_TRUE(std::isfinite(out.perception.zones[1].range_m));  // the walls are seen ahead-left and -right
-    ASSERT_TRUE(std::isfinite(out.perception.zones[7].range_m));
-    EXPECT_EQ(out.perception.zones[0].decision, ZoneClass::HUMAN);
-    const bool walls_human = out.perception.zones[1].decision == ZoneClass::HUMAN &&
-                             out.perception.zones[7].decision == ZoneClass::HUMAN;
-    if (tolerance_m > 0.0)
-    {
-      EXPECT_NE(out.perception.zones[1].decision, ZoneClass::HUMAN);
-      EXPECT_NE(out.perception.zones[7].decision, ZoneClass::HUMAN);
-    }
-    else
-    {
-      EXPECT_TRUE(walls_human);  // what the option is for
-    }
+    SensorFrame f = emptyFrame(k * PERIOD_S);
+    const Vec2 person(start_x_m - 0.5 * k * PERIOD_S, 0.0);
+    for (std::size_t i = 0; i < robot.sonars.size(); ++i) f.sonar_range_m[i] = corridorRange(robot.sonars[i], person);
+    f.pir_triggered[0] = person.x() - 0.25 <= 3.0;
+    cycle.fuse(f, out);
   }
+  EXPECT_TRUE(std::isfinite(out.perception.zones[1].range_m));  // the walls are seen ahead-left and -right
+  EXPECT_TRUE(std::isfinite(out.perception.zones[7].range_m));
+  EXPECT_EQ(out.perception.zones[0].decision, ZoneClass::HUMAN);
+  const bool left = out.perception.zones[1].decision == ZoneClass::HUMAN;
+  const bool right = out.perception.zones[7].decision == ZoneClass::HUMAN;
+  EXPECT_EQ(left, right);
+  return left && right;
+}
+
+// A person 2.8 m ahead in a 3 m corridor triggers the front PIR, whose
+// 100 deg view also holds the walls at +-45 deg. With planar_tolerance_m
+// the walls (three neighbouring echoes one straight wall explains) get none
+// of the PIR's evidence: only the person's zone is HUMAN. Without it the
+// walls ahead-left and ahead-right are HUMAN too.
+TEST(Unit, FusionCycleWallsBesideAPersonAreNotHuman)
+{
+  FusionParams params;
+  EXPECT_TRUE(corridorWallsHuman(params, 3.0, 20));  // what the option is for
+  params.pir.planar_tolerance_m = 0.05;
+  EXPECT_FALSE(corridorWallsHuman(params, 3.0, 20));
+}
+
+// The same corridor, the person walking in from beyond the sonars' and the
+// PIR's 3 m: with new_echo_margin_s the walls, seen long before the PIR
+// began to fire, get none of its evidence; the person's echo, which began
+// with it, does.
+TEST(Unit, FusionCyclePirEvidenceGoesToTheEchoThatCameWithIt)
+{
+  FusionParams params;
+  EXPECT_TRUE(corridorWallsHuman(params, 4.5, 80));
+  params.pir.new_echo_margin_s = 1.0;
+  EXPECT_FALSE(corridorWallsHuman(params, 4.5, 80));
 }
 
 // A heat source in front of PIR 0: it fires every frame while sonar 0 sees

@@ -54,6 +54,7 @@ TEST(Unit, FusionParamsValidateReportsEveryProblem)
   p.temporal.hold_range_tolerance_m = 0.0;
   p.temporal.echo_hold_s = -0.1;
   p.pir.planar_tolerance_m = -0.01;
+  p.pir.new_echo_margin_s = INFINITY;
   p.max_untrusted_zones = -1;
   const std::vector<std::string> e = p.validate();
   EXPECT_TRUE(mentions(e, "zones"));
@@ -64,6 +65,7 @@ TEST(Unit, FusionParamsValidateReportsEveryProblem)
   EXPECT_TRUE(mentions(e, "temporal.hold_range_tolerance_m"));
   EXPECT_TRUE(mentions(e, "temporal.echo_hold_s"));
   EXPECT_TRUE(mentions(e, "pir.planar_tolerance_m"));
+  EXPECT_TRUE(mentions(e, "pir.new_echo_margin_s"));
   EXPECT_TRUE(mentions(e, "max_untrusted_zones"));
 }
 
@@ -115,7 +117,7 @@ fusion:
     - {bearing_min_rad: -3.14159, bearing_max_rad: 3.14159, range_min_m: 0.2, range_max_m: 3.2}
   sonar: {occupied_mass: 0.7, free_mass: 0.8, reliability: 0.9, range_tolerance_m: 0.1}
   pir: {triggered_human_mass: 0.6, silent_not_human_mass: 0.2, reliability: 0.85, attribute_to_echo_zones: false,
-        share_among_echo_zones: true, planar_tolerance_m: 0.05}
+        share_among_echo_zones: true, planar_tolerance_m: 0.05, new_echo_margin_s: 1.5}
   motion: {enabled: true, history_s: 0.8, max_history_frames: 16, free_margin_m: 0.1, arc_samples: 7,
            min_free_cones: 3, hold_s: 0.5, hold_range_tolerance_m: 0.25, approach: true}
   decision: {human_threshold: 0.55, conflict_threshold: 0.4, occupied_threshold: 0.45, not_human_threshold: 0.25, free_threshold: 0.6}
@@ -133,6 +135,7 @@ fusion:
   EXPECT_FALSE(p.pir.attribute_to_echo_zones);
   EXPECT_TRUE(p.pir.share_among_echo_zones);
   EXPECT_NEAR(p.pir.planar_tolerance_m, 0.05, EXACT);
+  EXPECT_NEAR(p.pir.new_echo_margin_s, 1.5, EXACT);
   EXPECT_TRUE(p.motion.enabled);
   EXPECT_NEAR(p.motion.history_s, 0.8, EXACT);
   EXPECT_EQ(p.motion.max_history_frames, 16);
