@@ -255,6 +255,15 @@ void FusionCycle::holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMem
   report.bearing_rad = std::atan2(p.y(), p.x());
 }
 
+void FusionCycle::updateEchoAge(ZoneMemory& mem, double stamp_s, double range_m)
+{
+  // The zone's echo is one thing since echo_since_s while it stays and does not jump.
+  const bool same = std::isfinite(range_m) && std::isfinite(mem.last_range_m) &&
+                    std::fabs(range_m - mem.last_range_m) <= NEW_ECHO_MAX_STEP_M;
+  if (std::isfinite(range_m) && !same) mem.echo_since_s = stamp_s;
+  mem.last_range_m = range_m;
+}
+
 bool FusionCycle::newEcho(std::size_t zone, int pir) const
 {
   const double margin = params_.pir.new_echo_margin_s;
@@ -277,12 +286,12 @@ void FusionCycle::markPlanar()
       const int sa = zone_echo_sonar_[a], sb = zone_echo_sonar_[b], sc = zone_echo_sonar_[c];
       if (sa < 0 || sb < 0 || sc < 0) continue;
       const double ra = zone_echo_range_m_[a], rb = zone_echo_range_m_[b], rc = zone_echo_range_m_[c];
-      const double* ca = &planar_cos_[static_cast<std::size_t>(sa) * PLANAR_NORMALS];
-      const double* cb = &planar_cos_[static_cast<std::size_t>(sb) * PLANAR_NORMALS];
-      const double* cc = &planar_cos_[static_cast<std::size_t>(sc) * PLANAR_NORMALS];
-      const double* na = &planar_ns_[static_cast<std::size_t>(sa) * PLANAR_NORMALS];
-      const double* nb = &planar_ns_[static_cast<std::size_t>(sb) * PLANAR_NORMALS];
-      const double* nc = &planar_ns_[static_cast<std::size_t>(sc) * PLANAR_NORMALS];
+      // This sonar's row of a per-sonar, per-normal table.
+      auto row = [](const std::vector<double>& table, int sonar) {
+        return &table[static_cast<std::size_t>(sonar) * PLANAR_NORMALS];
+      };
+      const double *ca = row(planar_cos_, sa), *cb = row(planar_cos_, sb), *cc = row(planar_cos_, sc);
+      const double *na = row(planar_ns_, sa), *nb = row(planar_ns_, sb), *nc = row(planar_ns_, sc);
       for (int k = 0; k < PLANAR_NORMALS; ++k)
       {
         if (!(ca[k] > 0.0 && cb[k] > 0.0 && cc[k] > 0.0)) continue;
@@ -548,14 +557,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       }
     }
     updateMoved(z, frame.stamp_s, r.range_m);
-    {
-      // The zone's echo is one thing since echo_since_s while it stays and does not jump.
-      ZoneMemory& mem = memory_[z];
-      const bool same = std::isfinite(r.range_m) && std::isfinite(mem.last_range_m) &&
-                        std::fabs(r.range_m - mem.last_range_m) <= NEW_ECHO_MAX_STEP_M;
-      if (std::isfinite(r.range_m) && !same) mem.echo_since_s = frame.stamp_s;
-      mem.last_range_m = r.range_m;
-    }
+    updateEchoAge(memory_[z], frame.stamp_s, r.range_m);
     if (track_still && zone_echo_sonar_[z] >= 0)
       zone_arc_[z] = echoArc(zone_echo_sonar_[z], zone_echo_range_m_[z], frame.odom_pose);
     if (zone_has_echo_[z])

@@ -188,6 +188,8 @@ private:
   /// (MotionCueParams::hold_s) and records it.
   /// Fills zone_planar_ and pir_unplanar_ (PirModelParams::planar_tolerance_m).
   void markPlanar();
+  /// Restarts @p mem's echo age when its echo appears or jumps (PirModelParams::new_echo_margin_s).
+  static void updateEchoAge(ZoneMemory& mem, double stamp_s, double range_m);
   /// Did @p zone's echo begin no earlier than new_echo_margin_s before @p pir's firing?
   bool newEcho(std::size_t zone, int pir) const;
   void updateMoved(std::size_t zone, double stamp_s, double range_m);
