@@ -77,6 +77,14 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   updater_.add(*state_rate_);
   updater_.add("lcm bridge", this, &BridgeRos::diagnose);
 
+  link_ = std::make_unique<bridge::LcmLink>(params_.lcm_url);
+  link_->subscribe(channel::SENSOR_FRAME, [this](const std::string&, const uint8_t* d, size_t n) { onSensorFrame(d, n); });
+  link_->subscribe(channel::MOTOR_STATE, [this](const std::string&, const uint8_t* d, size_t n) { onMotorState(d, n); });
+  link_->subscribe(channel::HEARTBEAT_MCU, [this](const std::string&, const uint8_t* d, size_t n) { onMcuHeartbeat(d, n); });
+  link_->start();
+
+  // The callbacks below send on link_, so they start after it exists: the
+  // timer fired before link_ was made (a stalled start-up) and crashed the manager.
   ros::SubscribeOptions cmd = ros::SubscribeOptions::create<geometry_msgs::Twist>(
       "cmd_vel", 10, [this](const geometry_msgs::TwistConstPtr& m) { onCmdVel(m); }, ros::VoidPtr(),
       inline_callbacks ? &inline_queue_ : nullptr);
@@ -84,12 +92,6 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   cmd_sub_ = nh_.subscribe(cmd);
   // Steady clock on purpose: watchdogs must fire also when sim time stops.
   timer_ = nh_.createSteadyTimer(ros::WallDuration(params_.frame_period_s), &BridgeRos::onTimer, this);
-
-  link_ = std::make_unique<bridge::LcmLink>(params_.lcm_url);
-  link_->subscribe(channel::SENSOR_FRAME, [this](const std::string&, const uint8_t* d, size_t n) { onSensorFrame(d, n); });
-  link_->subscribe(channel::MOTOR_STATE, [this](const std::string&, const uint8_t* d, size_t n) { onMotorState(d, n); });
-  link_->subscribe(channel::HEARTBEAT_MCU, [this](const std::string&, const uint8_t* d, size_t n) { onMcuHeartbeat(d, n); });
-  link_->start();
   ROS_INFO_STREAM("lcm bridge on " << params_.lcm_url << " with " << robot_.sonars.size() << " sonars, "
                                    << robot_.pirs.size() << " PIRs");
 }
