@@ -39,11 +39,12 @@ FusionRos::FusionRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       "sensor_frame", 10, [this](const human_friendly_robot::SensorFrameConstPtr& m) { onFrame(m); }, ros::VoidPtr(),
       inline_callbacks ? &inline_queue_ : nullptr);
   frame_options.transport_hints = ros::TransportHints().tcpNoDelay();
-  frame_sub_ = nh_.subscribe(frame_options);
   updater_.setHardwareID("fusion");
   updater_.add("fusion", this, &FusionRos::diagnose);
   last_frame_wall_ = ros::WallTime::now();
   last_frame_stamp_ = ros::Time::now();
+  // Callbacks run in other threads from here on: everything they use is set.
+  frame_sub_ = nh_.subscribe(frame_options);
   // The timer is on the wall clock so that it keeps checking when sim time
   // stops; the age itself is measured in sim time under /use_sim_time.
   stale_timer_ = nh_.createWallTimer(ros::WallDuration(stale_timeout_s_ / 3.0), &FusionRos::onStaleCheck, this);

@@ -61,12 +61,13 @@ VpfRos::VpfRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       "human_zones", 10, [this](const human_friendly_robot::HumanZonesConstPtr& m) { onZones(m); }, ros::VoidPtr(),
       queue);
   odom.transport_hints = zones.transport_hints = ros::TransportHints().tcpNoDelay();
-  odom_sub_ = nh_.subscribe(odom);
-  zones_sub_ = nh_.subscribe(zones);
   updater_.setHardwareID("vpf");
   updater_.add("vpf controller", this, &VpfRos::diagnose);
   last_zones_ = ros::SteadyTime::now();
   last_zones_stamp_ = ros::Time::now();
+  // Callbacks run in other threads from here on: everything they use is set.
+  odom_sub_ = nh_.subscribe(odom);
+  zones_sub_ = nh_.subscribe(zones);
   stale_timer_ = nh_.createSteadyTimer(ros::WallDuration(params.max_input_age_s / 2.0), &VpfRos::onStaleCheck, this);
 }
 
