@@ -276,31 +276,29 @@ void FusionCycle::markPlanar()
   std::fill(zone_planar_.begin(), zone_planar_.end(), 0);
   std::fill(pir_unplanar_.begin(), pir_unplanar_.end(), 0);
   const double tol = params_.pir.planar_tolerance_m;
-  if (tol > 0.0 && n >= 3)
+  if (!(tol > 0.0) || n < 3) return;  // no zone is planar: pir_unplanar_ is never asked
+  // This sonar's row of a per-sonar, per-normal table.
+  auto row = [](const std::vector<double>& table, int sonar) {
+    return &table[static_cast<std::size_t>(sonar) * PLANAR_NORMALS];
+  };
+  // Three neighbouring echoes that one straight wall explains (each the
+  // nearest hit of that wall within its cone) are that wall.
+  for (std::size_t b = 0; b < n; ++b)
   {
-    // Three neighbouring echoes that one straight wall explains (each the
-    // nearest hit of that wall within its cone) are that wall.
-    for (std::size_t b = 0; b < n; ++b)
+    const std::size_t a = (b + n - 1) % n, c = (b + 1) % n;
+    const int sa = zone_echo_sonar_[a], sb = zone_echo_sonar_[b], sc = zone_echo_sonar_[c];
+    if (sa < 0 || sb < 0 || sc < 0) continue;
+    const double ra = zone_echo_range_m_[a], rb = zone_echo_range_m_[b], rc = zone_echo_range_m_[c];
+    const double *ca = row(planar_cos_, sa), *cb = row(planar_cos_, sb), *cc = row(planar_cos_, sc);
+    const double *na = row(planar_ns_, sa), *nb = row(planar_ns_, sb), *nc = row(planar_ns_, sc);
+    for (int k = 0; k < PLANAR_NORMALS; ++k)
     {
-      const std::size_t a = (b + n - 1) % n, c = (b + 1) % n;
-      const int sa = zone_echo_sonar_[a], sb = zone_echo_sonar_[b], sc = zone_echo_sonar_[c];
-      if (sa < 0 || sb < 0 || sc < 0) continue;
-      const double ra = zone_echo_range_m_[a], rb = zone_echo_range_m_[b], rc = zone_echo_range_m_[c];
-      // This sonar's row of a per-sonar, per-normal table.
-      auto row = [](const std::vector<double>& table, int sonar) {
-        return &table[static_cast<std::size_t>(sonar) * PLANAR_NORMALS];
-      };
-      const double *ca = row(planar_cos_, sa), *cb = row(planar_cos_, sb), *cc = row(planar_cos_, sc);
-      const double *na = row(planar_ns_, sa), *nb = row(planar_ns_, sb), *nc = row(planar_ns_, sc);
-      for (int k = 0; k < PLANAR_NORMALS; ++k)
+      if (!(ca[k] > 0.0 && cb[k] > 0.0 && cc[k] > 0.0)) continue;
+      const double d = rb * cb[k] + nb[k];  // the wall n.x = d that sonar b's echo puts there
+      if (std::fabs((d - na[k]) / ca[k] - ra) <= tol && std::fabs((d - nc[k]) / cc[k] - rc) <= tol)
       {
-        if (!(ca[k] > 0.0 && cb[k] > 0.0 && cc[k] > 0.0)) continue;
-        const double d = rb * cb[k] + nb[k];  // the wall n.x = d that sonar b's echo puts there
-        if (std::fabs((d - na[k]) / ca[k] - ra) <= tol && std::fabs((d - nc[k]) / cc[k] - rc) <= tol)
-        {
-          zone_planar_[a] = zone_planar_[b] = zone_planar_[c] = 1;
-          break;
-        }
+        zone_planar_[a] = zone_planar_[b] = zone_planar_[c] = 1;
+        break;
       }
     }
   }

@@ -133,7 +133,8 @@ bool MotionCue::approaching(std::size_t i) const
 {
   const std::size_t n = sonars_.size(), slots = stamps_.size();
   const Cone* later = &cones_[current_slot_ * n + i];
-  double path_m = 0.0, oldest_range_m = later->range_m;
+  const double range_now_m = later->range_m;
+  double path_m = 0.0, oldest_range_m = range_now_m;
   int steps = 0;
   for (std::size_t back = 1; back < slots; ++back)
   {
@@ -151,8 +152,7 @@ bool MotionCue::approaching(std::size_t i) const
     later = &c;
     ++steps;
   }
-  return steps >= APPROACH_MIN_STEPS && (oldest_range_m - cones_[current_slot_ * n + i].range_m) - path_m >=
-                                            APPROACH_EXCESS_M;
+  return steps >= APPROACH_MIN_STEPS && (oldest_range_m - range_now_m) - path_m >= APPROACH_EXCESS_M;
 }
 
 bool MotionCue::moving(std::size_t i)
