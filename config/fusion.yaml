@@ -23,6 +23,21 @@ fusion:
     echo_hold_s: 0.3
   pir:
     reliability: 0.9              # the paper: PIRs miss about 10 % of the time
+    # Which echo a triggered PIR's evidence goes to (its 100 deg view often
+    # holds a wall beside the person): not to three neighbouring echoes one
+    # straight wall explains (to 5 cm); to the echoes that began at most
+    # 0.5 s before the PIR began firing, if any (a walker enters the sonars'
+    # and PIRs' 3 m together); else only to a zone in view decided HUMAN
+    # last frame, if any (the person already known explains the firing).
+    # Without them a person ahead in a corridor made the walls at +-45 deg
+    # the nearest "human", and in the paper's scenario the box's end. Measured
+    # (docs/benchmark.md, "Fifth round"): head_on_corridor 1 -> 20 of 20
+    # seeds, the paper's scenario 16 -> 14; suites 2024 / 99 human contacts
+    # 20 (13 runs) / 23 (16) -> 14 (10) / 23 (11), time within 0.45 m
+    # 3.37 / 4.01 % -> 3.85 / 3.98 %.
+    planar_tolerance_m: 0.05
+    new_echo_margin_s: 0.5
+    explain_by_known_human: true
   decision:
     human_threshold: 0.6          # the paper's "setting value" on BetP(human)
     conflict_threshold: 0.3       # PIR vs free sonar (a heat source): UNKNOWN, never HUMAN

@@ -72,6 +72,7 @@ void read(YamlReader& r, FusionParams& p)
   q.get("share_among_echo_zones", p.pir.share_among_echo_zones);
   q.get("planar_tolerance_m", p.pir.planar_tolerance_m);
   q.get("new_echo_margin_s", p.pir.new_echo_margin_s);
+  q.get("explain_by_known_human", p.pir.explain_by_known_human);
   q.finish();
 
   YamlReader m = r.child("motion");

@@ -141,6 +141,7 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   pir_explained_.resize(robot_.pirs.size());
   zone_moving_.resize(params_.zones.size());
   pir_new_echoes_.resize(robot_.pirs.size());
+  pir_known_humans_.resize(robot_.pirs.size());
   pir_since_s_.assign(robot_.pirs.size(), -std::numeric_limits<double>::infinity());
   pir_last_fired_s_.assign(robot_.pirs.size(), -std::numeric_limits<double>::infinity());
   zone_planar_.resize(params_.zones.size());
@@ -525,6 +526,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     pir_explained_[j] = 0;
     pir_sees_moving_[j] = 0;
     pir_new_echoes_[j] = 0;
+    pir_known_humans_[j] = 0;
   }
 
   // Nearest echo per zone, and which triggered PIRs an echo can explain.
@@ -564,6 +566,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
         ++pir_explained_[f.pir];
         if (zone_moving_[z]) pir_sees_moving_[f.pir] = 1;
         if (newEcho(z, f.pir)) ++pir_new_echoes_[f.pir];
+        if (params_.pir.explain_by_known_human && memory_[z].was_human) ++pir_known_humans_[f.pir];
       }
   }
   markPlanar();
@@ -617,12 +620,15 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       ++ze.pir_sources;
       if (frame.pir_triggered[f.pir])
       {
-        // The warm body is in a zone of this PIR's view that reflects sound,
-        // and if one of those echoes moved, in a zone whose echo moved.
+        // The warm body is in a zone of this PIR's view that reflects sound;
+        // if one of those echoes moved, in a zone whose echo moved; not in a
+        // wall (planar); in an echo that came with the firing, if any; else
+        // in a person already known in the view (explain_by_known_human).
         if (params_.pir.attribute_to_echo_zones && pir_explained_[f.pir] &&
             (!zone_has_echo_[z] || (pir_sees_moving_[f.pir] && !zone_moving_[z]) ||
              (zone_planar_[z] && pir_unplanar_[f.pir] > 0) ||
-             (pir_new_echoes_[f.pir] > 0 && !newEcho(z, f.pir))))
+             (pir_new_echoes_[f.pir] > 0 && !newEcho(z, f.pir)) ||
+             (pir_known_humans_[f.pir] > 0 && !mem.was_human && !newEcho(z, f.pir))))
           continue;
         // Without a moving echo the warm body is in one of the PIR's echo zones,
         // not in each: the evidence is shared among them.
@@ -683,6 +689,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     }
 
     if (params_.temporal.echo_hold_s > 0.0) holdEcho(frame, report, mem);
+    mem.was_human = report.decision == ZoneClass::HUMAN && zone_has_echo_[z];
     if (report.decision == ZoneClass::HUMAN)
       keepNearest(report, params_.zones[z], out.perception.nearest_human);
     else if (report.decision == ZoneClass::OBJECT ||

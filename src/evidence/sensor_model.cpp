@@ -49,6 +49,9 @@ std::vector<std::string> PirModelParams::validate(const std::string& prefix) con
     e.push_back(prefix + "planar_tolerance_m must be finite and >= 0 m");
   if (!(std::isfinite(new_echo_margin_s) && new_echo_margin_s >= 0.0))
     e.push_back(prefix + "new_echo_margin_s must be finite and >= 0 s");
+  if (explain_by_known_human && !(new_echo_margin_s > 0.0))
+    e.push_back(prefix + "explain_by_known_human needs new_echo_margin_s > 0 s (else a second person in the view of a "
+                         "PIR that already sees one never gets its evidence)");
   return e;
 }
 

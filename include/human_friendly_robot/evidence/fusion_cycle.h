@@ -150,6 +150,7 @@ private:
     double echo_s = 0.0;           ///< when [s]
     double last_range_m = std::numeric_limits<double>::infinity();  ///< the zone's echo last frame [m]
     double echo_since_s = 0.0;     ///< when the zone's current echo began [s]
+    bool was_human = false;        ///< decided HUMAN, with an echo, last frame (PirModelParams::explain_by_known_human)
   };
 
   /// Where an echo may have come from: points across its beam's arc, in odom [m].
@@ -219,6 +220,7 @@ private:
   double odom_cos_ = 1.0, odom_sin_ = 0.0; ///< this frame's odom yaw, for echoArc
   std::vector<uint8_t> pir_explained_;
   std::vector<uint8_t> zone_moving_;
+  std::vector<int> pir_known_humans_;   ///< echo zones in each PIR's view decided HUMAN last frame (explain_by_known_human)
   std::vector<int> pir_new_echoes_;     ///< echo zones in each PIR's view that began with or after its firing
   std::vector<double> pir_since_s_;     ///< when each PIR's current firing began [s]
   std::vector<double> pir_last_fired_s_;

@@ -85,6 +85,13 @@ struct PirModelParams
   /// -> 19 of 20 and head_on_corridor 1 -> 10-11, but more contacts on
   /// suite 99.
   double new_echo_margin_s = 0.0;
+  /// True: a triggered PIR whose view holds an echo zone decided HUMAN at
+  /// the last frame gives its evidence only to those zones and to new echoes
+  /// (new_echo_margin_s, which must then be > 0: a second person walking in
+  /// gets it so): the person already known explains the firing, the wall
+  /// beside them does not. false (the default) = off. Measured in
+  /// docs/benchmark.md ("Fifth round").
+  bool explain_by_known_human = false;
 
   /// Every problem, one sentence each starting with @p prefix; empty when valid.
   std::vector<std::string> validate(const std::string& prefix) const;

@@ -443,6 +443,67 @@ TEST(Unit, FusionCyclePirEvidenceGoesToTheEchoThatCameWithIt)
   EXPECT_FALSE(corridorWallsHuman(params, 4.5, 80));
 }
 
+/// A person ahead-left (zone 1, 1.5 m) whom only the left PIR sees for 2 s,
+/// then the front PIR too, whose view also holds a box ahead-right (zone 7,
+/// 1.0 m, one echo: no wall test can explain it). Both echoes are older than
+/// the front PIR's firing. Returns zone 7's decision at the end; zone 1 must
+/// be HUMAN.
+ZoneClass boxBesideAKnownPerson(const FusionParams& params)
+{
+  FusionCycle cycle(params, RobotConfig::reference());
+  FusionOutput out;
+  for (int k = 0; k < 80; ++k)  // 4 s
+  {
+    SensorFrame f = emptyFrame(k * PERIOD_S);
+    f.sonar_range_m[1] = 1.5;
+    f.sonar_range_m[7] = 1.0;
+    f.pir_triggered[1] = true;
+    f.pir_triggered[0] = k >= 40;
+    cycle.fuse(f, out);
+    if (k == 39)
+    {
+      EXPECT_EQ(out.perception.zones[7].decision, ZoneClass::OBJECT);
+    }
+  }
+  EXPECT_EQ(out.perception.zones[1].decision, ZoneClass::HUMAN);
+  return out.perception.zones[7].decision;
+}
+
+// With explain_by_known_human the person the left PIR already found explains
+// the front PIR's firing: the box beside them stays an object. Without it the
+// box gets the front PIR's evidence and becomes HUMAN (the new-echo rule
+// alone cannot help: neither echo came with the firing).
+TEST(Unit, FusionCycleAKnownPersonExplainsAPirFiring)
+{
+  FusionParams params;
+  params.pir.new_echo_margin_s = 0.5;
+  EXPECT_EQ(boxBesideAKnownPerson(params), ZoneClass::HUMAN);  // what the option is for
+  params.pir.explain_by_known_human = true;
+  EXPECT_EQ(boxBesideAKnownPerson(params), ZoneClass::OBJECT);
+}
+
+// A second person who walks into the front PIR's view while it already sees
+// the first one still gets its evidence: their echo began after the firing
+// did, which the new-echo rule counts as new.
+TEST(Unit, FusionCycleAKnownPersonDoesNotHideASecondOne)
+{
+  FusionParams params;
+  params.pir.new_echo_margin_s = 0.5;
+  params.pir.explain_by_known_human = true;
+  FusionCycle cycle(params, RobotConfig::reference());
+  FusionOutput out;
+  for (int k = 0; k < 80; ++k)  // 4 s
+  {
+    SensorFrame f = emptyFrame(k * PERIOD_S);
+    f.sonar_range_m[1] = 1.5;                     // the first person, ahead-left
+    if (k >= 40) f.sonar_range_m[7] = 2.0;        // a second one walks in ahead-right
+    f.pir_triggered[0] = true;
+    cycle.fuse(f, out);
+  }
+  EXPECT_EQ(out.perception.zones[1].decision, ZoneClass::HUMAN);
+  EXPECT_EQ(out.perception.zones[7].decision, ZoneClass::HUMAN);
+}
+
 // A heat source in front of PIR 0: it fires every frame while sonar 0 sees
 // the zone free. The contradiction must never become a confident human.
 TEST(Unit, FusionCycleHeatSourceIsNeverAConfidentHuman)

@@ -69,6 +69,17 @@ TEST(Unit, FusionParamsValidateReportsEveryProblem)
   EXPECT_TRUE(mentions(e, "max_untrusted_zones"));
 }
 
+// Explaining a firing by the person already known needs the new-echo rule:
+// without it a second person in that PIR's view would never get evidence.
+TEST(Unit, FusionParamsExplainByKnownHumanNeedsTheNewEchoRule)
+{
+  FusionParams p;
+  p.pir.explain_by_known_human = true;
+  EXPECT_TRUE(mentions(p.validate(), "pir.explain_by_known_human needs new_echo_margin_s > 0 s"));
+  p.pir.new_echo_margin_s = 0.5;
+  EXPECT_TRUE(p.validate().empty());
+}
+
 TEST(Unit, FusionCycleRejectsZonesNoSensorSees)
 {
   FusionParams p;
@@ -117,7 +128,8 @@ fusion:
     - {bearing_min_rad: -3.14159, bearing_max_rad: 3.14159, range_min_m: 0.2, range_max_m: 3.2}
   sonar: {occupied_mass: 0.7, free_mass: 0.8, reliability: 0.9, range_tolerance_m: 0.1}
   pir: {triggered_human_mass: 0.6, silent_not_human_mass: 0.2, reliability: 0.85, attribute_to_echo_zones: false,
-        share_among_echo_zones: true, planar_tolerance_m: 0.05, new_echo_margin_s: 1.5}
+        share_among_echo_zones: true, planar_tolerance_m: 0.05, new_echo_margin_s: 1.5,
+        explain_by_known_human: true}
   motion: {enabled: true, history_s: 0.8, max_history_frames: 16, free_margin_m: 0.1, arc_samples: 7,
            min_free_cones: 3, hold_s: 0.5, hold_range_tolerance_m: 0.25, approach: true}
   decision: {human_threshold: 0.55, conflict_threshold: 0.4, occupied_threshold: 0.45, not_human_threshold: 0.25, free_threshold: 0.6}
@@ -136,6 +148,7 @@ fusion:
   EXPECT_TRUE(p.pir.share_among_echo_zones);
   EXPECT_NEAR(p.pir.planar_tolerance_m, 0.05, EXACT);
   EXPECT_NEAR(p.pir.new_echo_margin_s, 1.5, EXACT);
+  EXPECT_TRUE(p.pir.explain_by_known_human);
   EXPECT_TRUE(p.motion.enabled);
   EXPECT_NEAR(p.motion.history_s, 0.8, EXACT);
   EXPECT_EQ(p.motion.max_history_frames, 16);
