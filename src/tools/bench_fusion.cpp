@@ -2,10 +2,13 @@
 // sensors (8 sonars, 4 PIRs, default DISCOUNTED_MEMORY mode) and one two-source
 // Dempster combination. Prints median and p99 in nanoseconds.
 //
-// Usage: bench_fusion [samples]   (default 20000)
-// Target: full cycle <= 5 us median. Wall-clock time is used here only; the
+// Usage: bench_fusion [samples] [fusion.yaml]   (defaults 20000, config/fusion.yaml:
+// run from the repository root). The second figure is the cycle as that file
+// configures it. Target: full cycle <= 5 us median. Wall-clock time is used here only; the
 // core itself never reads a clock.
 #include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/config/fusion_params_yaml.h"
+#include "human_friendly_robot/config/yaml_reader.h"
 #include "human_friendly_robot/evidence/combination.h"
 #include "human_friendly_robot/evidence/fusion_cycle.h"
 
@@ -14,8 +17,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -96,15 +101,26 @@ Stats timeCycles(const FusionParams& params, std::vector<SensorFrame>& frames, i
 int main(int argc, char** argv)
 {
   const int samples = argc > 1 ? std::max(100, std::atoi(argv[1])) : 20000;
+  const std::string config_file = argc > 2 ? argv[2] : "config/fusion.yaml";
+  FusionParams shipped;
+  try
+  {
+    hfr::config::ReadErrors errors{config_file, {}};
+    const YAML::Node root = hfr::config::loadFile(config_file, errors);
+    if (!errors.empty()) throw hfr::config::ConfigError(errors.items);
+    shipped = hfr::config::loadFusionParams(root, config_file);
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "bench_fusion: %s\n", e.what());
+    return 2;
+  }
   std::mt19937 rng(12345);
   std::vector<SensorFrame> frames = makeFrames(rng);
   double sink = 0.0;
   const FusionParams params;
   const Stats c = timeCycles(params, frames, samples, false, sink);
-  FusionParams tracking = params;
-  tracking.temporal.track_still_people = true;  // and the echo hold: config/fusion.yaml's settings
-  tracking.temporal.echo_hold_s = 0.3;
-  const Stats ct = timeCycles(tracking, frames, samples, true, sink);
+  const Stats ct = timeCycles(shipped, frames, samples, true, sink);
 
   // Two sonar/PIR-like sources, varied so the compiler cannot fold them.
   std::vector<MassFunction> a(COMBINE_BATCH), b(COMBINE_BATCH);
@@ -128,8 +144,8 @@ int main(int argc, char** argv)
   std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s): median %.0f ns, p99 %.0f ns  [target median <= %.0f ns: %s]\n",
               hfr::evidence::toString(params.temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS,
               c.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
-  std::printf("the same with still-person tracking and echo hold (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
-              ct.median_ns, ct.p99_ns, ct.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
+  std::printf("as %s configures it (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
+              config_file.c_str(), ct.median_ns, ct.p99_ns, ct.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
   std::printf("two-source Dempster combination (mean of %d per sample): median %.1f ns, p99 %.1f ns\n",
               COMBINE_BATCH, d.median_ns, d.p99_ns);
   std::printf("(checksum %.3f)\n", sink);

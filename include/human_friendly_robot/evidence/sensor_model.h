@@ -70,27 +70,27 @@ struct PirModelParams
   /// cone, to within this [m]; wall normals tried 5 deg apart), the three
   /// zones get no evidence from a triggered PIR whose view also holds an
   /// echo zone no wall explains: the warm mover is not the wall beside it.
-  /// 0 (the default) = off. Measured in docs/benchmark.md ("Fourth round"):
-  /// head_on_corridor 1 -> 20 of 20 seeds, fewer contacts on the suites,
-  /// but the paper's scenario 16 -> 10 (its wall is a box whose end only two
-  /// sonars see).
+  /// 0 (the default) = off; config/fusion.yaml ships 0.05 with the two
+  /// rules below. Measured in docs/benchmark.md ("Fourth round", "Fifth
+  /// round"): alone, head_on_corridor 1 -> 20 of 20 seeds but the paper's
+  /// scenario 16 -> 10 (its wall is a box whose end only two sonars see).
   double planar_tolerance_m = 0.0;
   /// > 0: a triggered PIR's evidence goes only to the echo zones in its view
   /// whose echo began at most this long before the PIR started firing (a
   /// walker enters the sonars' and the PIRs' 3 m together; a wall was there
   /// long before), when there is such a zone [s]. An echo "begins" when it
   /// appears or jumps by more than 0.2 m between frames; a firing begins
-  /// after 0.5 s of silence. 0 (the default) = off. Measured in
-  /// docs/benchmark.md ("Fourth round"): with 2-3 s the paper's scenario 16
-  /// -> 19 of 20 and head_on_corridor 1 -> 10-11, but more contacts on
-  /// suite 99.
+  /// after 0.5 s of silence. 0 (the default) = off; config/fusion.yaml
+  /// ships 0.5. Measured in docs/benchmark.md ("Fourth round", "Fifth
+  /// round"): alone, with 2-3 s, the paper's scenario 16 -> 19 of 20 but
+  /// more contacts on suite 99.
   double new_echo_margin_s = 0.0;
   /// True: a triggered PIR whose view holds an echo zone decided HUMAN at
   /// the last frame gives its evidence only to those zones and to new echoes
   /// (new_echo_margin_s, which must then be > 0: a second person walking in
   /// gets it so): the person already known explains the firing, the wall
-  /// beside them does not. false (the default) = off. Measured in
-  /// docs/benchmark.md ("Fifth round").
+  /// beside them does not. false (the default) = off; config/fusion.yaml
+  /// ships true. Measured in docs/benchmark.md ("Fifth round").
   bool explain_by_known_human = false;
 
   /// Every problem, one sentence each starting with @p prefix; empty when valid.
