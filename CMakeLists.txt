@@ -268,12 +268,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(scenario_check hfr_nodelets ${GTEST_LIBRARIES})
   target_compile_options(scenario_check PRIVATE ${HFR_WARNINGS})
   add_dependencies(scenario_check ${PROJECT_NAME}_generate_messages_cpp)
-  # The scenarios the full stack passes on every run here. standing_person is
-  # open work (a person who never moved is an object to sonar and PIR;
-  # person_stops_in_path, who walked in first, passes), runnable by hand:
-  #   rostest human_friendly_robot scenario.test scenario:=standing_person
+  # Every scenario file; by hand: rostest human_friendly_robot scenario.test scenario:=NAME
   set(HFR_CHECKED_SCENARIOS two_humans_one_wall head_on_corridor crossing goal_near_wall heat_decoy pir_miss
-    person_stops_in_path sensor_dropout command_loss u_trap)
+    person_stops_in_path standing_person sensor_dropout command_loss u_trap)
   foreach(_scenario ${HFR_CHECKED_SCENARIOS})
     add_rostest(test/scenario/scenario.test ARGS scenario:=${_scenario}
       DEPENDENCIES scenario_check simulator hfr_nodelets)

@@ -82,3 +82,14 @@ vpf:
     escape_speed_m_s: 0.6
     follow_clearance_m: 0.3
     max_escapes: 3
+  compact_object:
+    # A person who stood still since the robot first saw them is an object
+    # to sonar and PIR. While no zone is HUMAN, a small echo ahead (at most
+    # 2 neighbouring echo zones, +-0.8 rad) is 0.25 m nearer: a wider berth
+    # from what may be a person, none from walls. standing_person 0 -> 16 of
+    # 20 seeds (0.04-0.22 m before, the check asks 0.30 m); the paper's
+    # scenario 14 -> 15, u_trap 8 -> 7; suites 2024 / 99: human contacts
+    # 14 (10 runs) / 23 (11) -> 13 (9) / 20 (9), time within 0.45 m
+    # 3.85 / 3.98 % -> 3.21 / 3.43 %, success 0.990 / 0.984 -> 0.990 / 0.986
+    # (docs/benchmark.md, "Sixth round").
+    margin_m: 0.25

@@ -99,6 +99,13 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   n.get("exponent", p.gnron.exponent);
   n.finish();
 
+  YamlReader c = r.child("compact_object");
+  c.get("margin_m", p.compact_object.margin_m);
+  c.get("max_zones", p.compact_object.max_zones);
+  c.get("half_angle_rad", p.compact_object.half_angle_rad);
+  c.get("range_step_m", p.compact_object.range_step_m);
+  c.finish();
+
   r.finish();
 }
 

@@ -347,8 +347,47 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
-  if (params_.still_person_margin_m >= 0.0) return move(out, state, goal, stillPeopleAsObstacles(perception), now_s);
-  return move(out, state, goal, perception, now_s);
+  const Perception& p = params_.still_person_margin_m >= 0.0 ? stillPeopleAsObstacles(perception) : perception;
+  return move(out, state, goal, compactObjectsNearer(p, now_s), now_s);
+}
+
+int VpfController::clusterSize(const Perception& perception, std::size_t i) const
+{
+  const std::vector<ZoneReport>& zones = perception.zones;
+  const std::size_t n = zones.size();
+  const CompactObjectParams& c = params_.compact_object;
+  auto echo = [&](std::size_t k) { return zones[k].range_m < INF && zones[k].decision != ZoneClass::FREE; };
+  int size = 1;
+  for (const std::size_t step : {std::size_t{1}, n - 1})  // counter-clockwise, then clockwise
+  {
+    std::size_t prev = i;
+    for (std::size_t k = (i + step) % n; k != i && size <= c.max_zones; prev = k, k = (k + step) % n)
+    {
+      if (!echo(k) || std::fabs(zones[k].range_m - zones[prev].range_m) > c.range_step_m) break;
+      ++size;
+    }
+  }
+  return size;
+}
+
+const Perception& VpfController::compactObjectsNearer(const Perception& perception, double now_s)
+{
+  const CompactObjectParams& c = params_.compact_object;
+  if (!(c.margin_m > 0.0) || now_s < escape_until_s_) return perception;
+  for (const ZoneReport& z : perception.zones)
+    if (z.decision == ZoneClass::HUMAN) return perception;  // the human terms take over
+  compact_ = perception;  // reuses the capacity of the previous copy
+  Nearest& obstacle = compact_.nearest_obstacle;
+  for (std::size_t i = 0; i < compact_.zones.size(); ++i)
+  {
+    ZoneReport& z = compact_.zones[i];
+    if (!(z.range_m < INF) || z.decision == ZoneClass::FREE || std::fabs(wrapAngle(z.bearing_rad)) > c.half_angle_rad ||
+        clusterSize(perception, i) > c.max_zones)
+      continue;
+    z.range_m = std::max(z.range_m - c.margin_m, 0.0);
+    if (!obstacle.valid || z.range_m < obstacle.range_m) obstacle = Nearest{true, z.range_m, z.bearing_rad};
+  }
+  return compact_;
 }
 
 const Perception& VpfController::stillPeopleAsObstacles(const Perception& perception)

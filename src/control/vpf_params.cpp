@@ -1,5 +1,7 @@
 #include "human_friendly_robot/control/vpf_params.h"
 
+#include "human_friendly_robot/common/geometry.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -41,6 +43,17 @@ std::vector<std::string> LimitParams::validate() const
   return e;
 }
 
+std::vector<std::string> CompactObjectParams::validate() const
+{
+  std::vector<std::string> e;
+  if (!(std::isfinite(margin_m) && margin_m >= 0.0)) e.push_back("margin_m must be >= 0 m");
+  if (max_zones < 1) e.push_back("max_zones must be >= 1");
+  if (!(std::isfinite(half_angle_rad) && half_angle_rad > 0.0 && half_angle_rad <= PI))
+    e.push_back("half_angle_rad must be in (0, pi]");
+  if (!positiveFinite(range_step_m)) e.push_back("range_step_m must be > 0 m");
+  return e;
+}
+
 std::vector<std::string> GnronParams::validate() const
 {
   std::vector<std::string> e;
@@ -58,6 +71,7 @@ std::vector<std::string> VpfParams::validate() const
   append("governor.", governor.validate(), e);
   append("stuck.", stuck.validate(), e);
   append("gnron.", gnron.validate(), e);
+  append("compact_object.", compact_object.validate(), e);
   if (!positiveFinite(goal_tolerance_m)) e.push_back("goal_tolerance_m must be > 0 m");
   if (!(std::isfinite(goal_reacquire_m) && goal_reacquire_m >= 0.0)) e.push_back("goal_reacquire_m must be >= 0 m");
   if (!positiveFinite(max_input_age_s)) e.push_back("max_input_age_s must be > 0 s");

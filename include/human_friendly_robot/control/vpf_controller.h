@@ -139,6 +139,12 @@ private:
   /// @p perception with every still-person zone an OBJECT still_person_margin_m
   /// nearer (itself when there is none); nearest human and obstacle follow.
   const Perception& stillPeopleAsObstacles(const Perception& perception);
+  /// @p perception with every small non-HUMAN echo ahead compact_object.margin_m
+  /// nearer while no zone is HUMAN and no escape runs (itself otherwise).
+  const Perception& compactObjectsNearer(const Perception& perception, double now_s);
+  /// Echo zones in the run of neighbouring echo zones that holds zone @p i
+  /// (ranges stepping by at most compact_object.range_step_m), counted up to max_zones + 1.
+  int clusterSize(const Perception& perception, std::size_t i) const;
   /// Factor of V_roth for a person at @p bearing_rad (FieldParams::human_rotation_ahead_only).
   double rotationAheadWeight(double bearing_rad) const;
   /// @p perception seen from the rear (bearings and zones turned by pi), so
@@ -186,6 +192,7 @@ private:
   Perception no_humans_;           ///< perception with HUMAN turned into OBJECT (human_priority false)
   Perception mirrored_;            ///< perception turned by pi (reverse caps)
   Perception still_people_;        ///< perception with still people as nearer obstacles
+  Perception compact_;             ///< perception with small things ahead nearer
 
 };
 

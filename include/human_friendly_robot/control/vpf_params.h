@@ -56,6 +56,24 @@ struct GnronParams
   std::vector<std::string> validate() const;
 };
 
+/// Beyond the paper: a person who has stood still since the robot first saw
+/// them is an object to the sonars and invisible to the PIRs. While no zone is
+/// decided HUMAN, an echo ahead that is small (its neighbouring echo zones,
+/// ranges stepping by at most range_step_m, number at most max_zones: a
+/// person or a post, not a wall) is margin_m nearer, for the whole controller:
+/// the robot keeps a wider berth from what may be a person. Off during a
+/// stuck escape, whose boundary following needs true clearances.
+struct CompactObjectParams
+{
+  double margin_m = 0.0;          ///< how much nearer [m], >= 0; 0 = off
+  int max_zones = 2;              ///< largest cluster that counts as small, >= 1
+  double half_angle_rad = 0.8;    ///< "ahead": |echo bearing| <= this [rad], in (0, pi]
+  double range_step_m = 0.6;      ///< neighbouring echoes further apart than this [m] are separate things, > 0
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
 /// The whole controller configuration.
 struct VpfParams
 {
@@ -65,6 +83,7 @@ struct VpfParams
   GovernorParams governor;      ///< speed and separation (beyond the paper)
   StuckParams stuck;            ///< stuck / oscillation detection and escape (beyond the paper)
   GnronParams gnron;            ///< repulsion scaled down near the goal (beyond the paper)
+  CompactObjectParams compact_object;  ///< a wider berth from small things ahead (beyond the paper)
   /// The paper's human priority. false is the benchmark baseline "VPF without
   /// human priority": every zone decided HUMAN is treated as OBJECT, so there
   /// is no human zone A0, no human terms (all repulsion uses the obstacle gain)

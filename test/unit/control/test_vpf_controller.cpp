@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -757,6 +758,65 @@ TEST(VpfController, AStillPersonIsAnObstacleWithAWiderBerth)
         EXPECT_NEAR(out.human_clearance_m, clearance, EQ_TOL);
       }
     }
+}
+
+TEST(VpfController, ASmallThingAheadGetsAWiderBerthWhileNoPersonIsSeen)
+{
+  // compact_object: an echo ahead in a run of at most max_zones echo zones is
+  // margin_m nearer while no zone is HUMAN (a person who never moved looks
+  // like this); a wall (three neighbouring echoes), something beside, a
+  // second thing far behind the first, or any HUMAN zone leave it alone.
+  const double range = 0.9, margin = 0.25;
+  const double clearance = range - robot().radius_m;
+  auto clearanceWith = [&](double margin_m, const std::function<void(hfr::Perception&)>& scene) {
+    VpfParams params;
+    params.compact_object.margin_m = margin_m;
+    VpfController c(params, robot());
+    hfr::Perception p = eightZones(0.0);
+    scene(p);
+    double t = 0.0;
+    return repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 3, t).obstacle_clearance_m;
+  };
+  auto post = [&](hfr::Perception& p) { put(p, hfr::ZoneClass::OBJECT, range, 0.1); };
+  EXPECT_NEAR(clearanceWith(margin, post), clearance - margin, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(0.0, post), clearance, EQ_TOL);  // off
+  EXPECT_NEAR(clearanceWith(margin, [&](hfr::Perception& p) {  // two zones: still small
+                post(p);
+                put(p, hfr::ZoneClass::UNKNOWN, range + 0.3, PI / 4.0);
+              }),
+              clearance - margin, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(margin, [&](hfr::Perception& p) {  // a wall across the path
+                post(p);
+                put(p, hfr::ZoneClass::OBJECT, range + 0.3, PI / 4.0);
+                put(p, hfr::ZoneClass::OBJECT, range + 0.3, -PI / 4.0);
+              }),
+              clearance, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(margin, [&](hfr::Perception& p) {  // its neighbours are far behind it: separate things
+                post(p);
+                put(p, hfr::ZoneClass::OBJECT, range + 1.0, PI / 4.0);
+                put(p, hfr::ZoneClass::OBJECT, range + 1.0, -PI / 4.0);
+              }),
+              clearance - margin, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(margin, [&](hfr::Perception& p) {  // a person seen anywhere
+                post(p);
+                put(p, hfr::ZoneClass::HUMAN, 2.8, PI);
+              }),
+              clearance, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(margin, [&](hfr::Perception& p) { put(p, hfr::ZoneClass::OBJECT, range, PI / 2.0); }),
+              clearance, EQ_TOL);  // beside, not ahead
+}
+
+TEST(VpfController, CompactObjectParamsAreValidated)
+{
+  VpfParams params;
+  EXPECT_TRUE(params.validate().empty());
+  params.compact_object.margin_m = -0.1;
+  params.compact_object.max_zones = 0;
+  params.compact_object.half_angle_rad = 4.0;
+  params.compact_object.range_step_m = 0.0;
+  const std::vector<std::string> e = params.validate();
+  ASSERT_EQ(e.size(), 4u);
+  for (const std::string& s : e) EXPECT_EQ(s.rfind("compact_object.", 0), 0u) << s;
 }
 
 TEST(VpfController, StillPersonMarginMustBeFinite)

@@ -32,6 +32,7 @@ vpf:
   governor: {enabled: false, human_speed_m_s: 2.0}
   stuck: {oscillation_flips: 8, escape_enabled: false}
   gnron: {exponent: 1.5}
+  compact_object: {margin_m: 0.3, max_zones: 3}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -50,6 +51,9 @@ robot: {radius_m: 0.2}
   EXPECT_EQ(p.stuck.oscillation_flips, 8);
   EXPECT_FALSE(p.stuck.escape_enabled);
   EXPECT_NEAR(p.gnron.exponent, 1.5, EQ_TOL);
+  EXPECT_NEAR(p.compact_object.margin_m, 0.3, EQ_TOL);
+  EXPECT_EQ(p.compact_object.max_zones, 3);
+  EXPECT_NEAR(p.compact_object.range_step_m, 0.6, EQ_TOL);  // default kept
 }
 
 TEST(VpfParamsYaml, EmptyGivesDefaults)
