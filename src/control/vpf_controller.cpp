@@ -376,6 +376,9 @@ const Perception& VpfController::compactObjectsNearer(const Perception& percepti
   if (!(c.margin_m > 0.0) || now_s < escape_until_s_) return perception;
   for (const ZoneReport& z : perception.zones)
     if (z.decision == ZoneClass::HUMAN) return perception;  // the human terms take over
+  // A still person is an OBJECT here by now (stillPeopleAsObstacles) and, when
+  // small, gets this margin on top of still_person_margin_m: measured so
+  // (docs/benchmark.md, "Sixth round").
   compact_ = perception;  // reuses the capacity of the previous copy
   Nearest& obstacle = compact_.nearest_obstacle;
   for (std::size_t i = 0; i < compact_.zones.size(); ++i)

@@ -61,7 +61,9 @@ struct GnronParams
 /// decided HUMAN, an echo ahead that is small (its neighbouring echo zones,
 /// ranges stepping by at most range_step_m, number at most max_zones: a
 /// person or a post, not a wall) is margin_m nearer, for the whole controller:
-/// the robot keeps a wider berth from what may be a person. Off during a
+/// the robot keeps a wider berth from what may be a person. A zone HUMAN only
+/// through fusion's still-person memory counts as an object here (see
+/// VpfParams::still_person_margin_m; both margins then apply). Off during a
 /// stuck escape, whose boundary following needs true clearances.
 struct CompactObjectParams
 {
