@@ -200,7 +200,11 @@ int32_t BridgeNodelet::seq_ = 1000;
 
 TEST_F(BridgeNodelet, SensorFramesBecomeRangesAndFrames)
 {
-  for (int i = 0; i < 20 && !range_; ++i) ASSERT_TRUE(sendFrameUntilSeen(1.25f, true));
+  // sonar/0 connects on its own, after sensor_frame on a loaded host: keep
+  // sending until a range arrives, bounded by time, not by a frame count.
+  ASSERT_TRUE(waitFor([&] { return range_sub_.getNumPublishers() > 0; }, 20.0)) << "no publisher on sonar/0";
+  const double deadline = steadyNow() + 10.0;
+  while (!range_ && steadyNow() < deadline) ASSERT_TRUE(sendFrameUntilSeen(1.25f, true));
   ASSERT_TRUE(range_) << "nothing on sonar/0";
   EXPECT_TRUE(frame_->valid) << frame_->invalid_reason;
   EXPECT_EQ(frame_->range_m.size(), static_cast<size_t>(SONARS));
