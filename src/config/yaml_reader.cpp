@@ -243,6 +243,14 @@ void YamlReader::finish()
   }
 }
 
+YAML::Node loadFileOrThrow(const std::string& file)
+{
+  ReadErrors errors{file, {}};
+  YAML::Node root = loadFile(file, errors);
+  if (!errors.empty()) throw ConfigError(errors.items);
+  return root;
+}
+
 YAML::Node loadFile(const std::string& file, ReadErrors& errors)
 {
   try

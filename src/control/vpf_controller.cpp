@@ -379,18 +379,21 @@ const Perception& VpfController::compactObjectsNearer(const Perception& percepti
   // A still person is an OBJECT here by now (stillPeopleAsObstacles) and, when
   // small, gets this margin on top of still_person_margin_m: measured so
   // (docs/benchmark.md, "Sixth round").
-  compact_ = perception;  // reuses the capacity of the previous copy
-  Nearest& obstacle = compact_.nearest_obstacle;
-  for (std::size_t i = 0; i < compact_.zones.size(); ++i)
+  bool copied = false;  // most frames have no small thing ahead: no copy then
+  for (std::size_t i = 0; i < perception.zones.size(); ++i)
   {
-    ZoneReport& z = compact_.zones[i];
+    const ZoneReport& z = perception.zones[i];
     if (!(z.range_m < INF) || z.decision == ZoneClass::FREE || std::fabs(wrapAngle(z.bearing_rad)) > c.half_angle_rad ||
         clusterSize(perception, i) > c.max_zones)
       continue;
-    z.range_m = std::max(z.range_m - c.margin_m, 0.0);
-    if (!obstacle.valid || z.range_m < obstacle.range_m) obstacle = Nearest{true, z.range_m, z.bearing_rad};
+    if (!copied) compact_ = perception;  // reuses the capacity of the previous copy
+    copied = true;
+    ZoneReport& nearer = compact_.zones[i];
+    nearer.range_m = std::max(z.range_m - c.margin_m, 0.0);
+    Nearest& obstacle = compact_.nearest_obstacle;
+    if (!obstacle.valid || nearer.range_m < obstacle.range_m) obstacle = Nearest{true, nearer.range_m, z.bearing_rad};
   }
-  return compact_;
+  return copied ? compact_ : perception;
 }
 
 const Perception& VpfController::stillPeopleAsObstacles(const Perception& perception)

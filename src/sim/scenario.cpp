@@ -420,10 +420,7 @@ Scenario parseScenario(const YAML::Node& root, const std::string& source, double
 
 Scenario loadScenario(const std::string& file, double robot_radius_m)
 {
-  ReadErrors errors{file, {}};
-  const YAML::Node root = config::loadFile(file, errors);
-  if (!errors.empty()) throw config::ConfigError(errors.items);
-  return parseScenario(root, file, robot_radius_m);
+  return parseScenario(config::loadFileOrThrow(file), file, robot_radius_m);
 }
 
 }  // namespace hfr::sim

@@ -105,10 +105,7 @@ int main(int argc, char** argv)
   FusionParams shipped;
   try
   {
-    hfr::config::ReadErrors errors{config_file, {}};
-    const YAML::Node root = hfr::config::loadFile(config_file, errors);
-    if (!errors.empty()) throw hfr::config::ConfigError(errors.items);
-    shipped = hfr::config::loadFusionParams(root, config_file);
+    shipped = hfr::config::loadFusionParams(hfr::config::loadFileOrThrow(config_file), config_file);
   }
   catch (const std::exception& e)
   {

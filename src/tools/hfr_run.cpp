@@ -200,23 +200,15 @@ std::vector<std::string> expand(const std::string& path)
   return files;
 }
 
-YAML::Node loadYaml(const std::string& file)
-{
-  hfr::config::ReadErrors errors{file, {}};
-  YAML::Node n = hfr::config::loadFile(file, errors);
-  if (!errors.empty()) throw hfr::config::ConfigError(errors.items);
-  return n;
-}
-
 /// The same config files the nodelets load, through the same loaders.
 hfr::pipeline::PipelineParams loadParams(const std::string& dir)
 {
   hfr::pipeline::PipelineParams p;
-  p.robot = hfr::config::loadRobotConfig(loadYaml(dir + "/robot.yaml"), dir + "/robot.yaml");
-  p.fusion = hfr::config::loadFusionParams(loadYaml(dir + "/fusion.yaml"), dir + "/fusion.yaml");
-  p.vpf = hfr::config::loadVpfParams(loadYaml(dir + "/vpf.yaml"), dir + "/vpf.yaml", p.robot);
+  p.robot = hfr::config::loadRobotConfig(hfr::config::loadFileOrThrow(dir + "/robot.yaml"), dir + "/robot.yaml");
+  p.fusion = hfr::config::loadFusionParams(hfr::config::loadFileOrThrow(dir + "/fusion.yaml"), dir + "/fusion.yaml");
+  p.vpf = hfr::config::loadVpfParams(hfr::config::loadFileOrThrow(dir + "/vpf.yaml"), dir + "/vpf.yaml", p.robot);
   hfr::config::ReadErrors errors{dir + "/bridge.yaml", {}};
-  hfr::config::YamlReader top(loadYaml(dir + "/bridge.yaml"), "", errors);
+  hfr::config::YamlReader top(hfr::config::loadFileOrThrow(dir + "/bridge.yaml"), "", errors);
   hfr::config::YamlReader b = top.child("bridge");
   hfr::config::read(b, p.bridge);
   if (!errors.empty()) throw hfr::config::ConfigError(errors.items);

@@ -93,4 +93,8 @@ private:
 /// Loads a YAML file; parse errors become ReadErrors entries (line and column).
 YAML::Node loadFile(const std::string& file, ReadErrors& errors);
 
+/// loadFile() for callers that stop at the first bad file.
+/// @throws ConfigError naming @p file and the problem.
+YAML::Node loadFileOrThrow(const std::string& file);
+
 }  // namespace hfr::config
