@@ -90,6 +90,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   s.get("escape_speed_m_s", p.stuck.escape_speed_m_s);
   s.get("escape_until_progress", p.stuck.escape_until_progress);
   s.get("follow_clearance_m", p.stuck.follow_clearance_m);
+  s.get("follow_jump_m", p.stuck.follow_jump_m);
   s.get("max_escapes", p.stuck.max_escapes);
   s.finish();
 

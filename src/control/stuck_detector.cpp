@@ -22,6 +22,7 @@ std::vector<std::string> StuckParams::validate() const
   if (!positiveFinite(escape_time_s)) e.push_back("escape_time_s must be > 0 s");
   if (!positiveFinite(escape_speed_m_s)) e.push_back("escape_speed_m_s must be > 0 m/s");
   if (!positiveFinite(follow_clearance_m)) e.push_back("follow_clearance_m must be > 0 m");
+  if (!positiveFinite(follow_jump_m)) e.push_back("follow_jump_m must be > 0 m");
   if (max_escapes < 0 || max_escapes > 100) e.push_back("max_escapes must be in [0, 100]");
   return e;
 }

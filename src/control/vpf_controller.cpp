@@ -76,7 +76,7 @@ const char* toString(VpfCase vpf_case)
 }
 
 VpfController::VpfController(const VpfParams& params, const RobotConfig& robot)
-  : params_(params), robot_(robot), stuck_detector_(params.stuck)
+  : params_(params), robot_(robot), stuck_detector_(params.stuck), follower_(params.stuck, robot.radius_m)
 {
   const std::vector<std::string> problems = params_.validate(robot_);
   if (!problems.empty())
@@ -507,8 +507,9 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   // Escape (beyond the paper): the attraction that led into the trap is
   // replaced by motion along the nearest obstacle (or across the goal line).
   const StuckParams& sp = params_.stuck;
-  // Leave condition of the boundary-following escape: closer to the goal than where it began.
-  if (now_s < escape_until_s_ && sp.escape_until_progress && d_goal < escape_start_d_goal_m_ - sp.min_progress_m)
+  // Leave condition of the boundary-following escape: closer to the goal
+  // than anywhere in the trap (Bug1/Bug2's leave rule).
+  if (now_s < escape_until_s_ && sp.escape_until_progress && d_goal < escape_leave_d_goal_m_)
     escape_until_s_ = now_s;
   out.escaping = now_s < escape_until_s_;
   if (!out.escaping && escape_until_s_ > -INF)
@@ -518,16 +519,17 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   }
   if (out.escaping)
   {
-    const Vec2 away_dir = obstacle.valid ? bearingUnit(obstacle.bearing_rad) : goal_local.normalized();
-    const Vec2 tangent = escape_side_ > 0 ? Vec2(-away_dir.y(), away_dir.x()) : Vec2(away_dir.y(), -away_dir.x());
-    Vec2 dir = tangent;
-    if (obstacle.valid && sp.escape_until_progress)
+    if (sp.escape_until_progress)
     {
-      // Boundary following: hold follow_clearance_m from the followed obstacle.
-      const double radial = clamp((obstacle.clearance_m - sp.follow_clearance_m) / sp.follow_clearance_m, -1.0, 1.0);
-      dir = (tangent + radial * away_dir).normalized();
+      t.v_escape = follower_.velocity(state.pose, perception, escape_side_, goal_local);
     }
-    t.v_escape = sp.escape_speed_m_s * dir;
+    else
+    {
+      // A fixed-time turn along the nearest obstacle (or across the goal line).
+      const Vec2 toward = obstacle.valid ? bearingUnit(obstacle.bearing_rad) : goal_local.normalized();
+      t.v_escape = sp.escape_speed_m_s *
+                   (escape_side_ > 0 ? Vec2(-toward.y(), toward.x()) : Vec2(toward.y(), -toward.x()));
+    }
     t.v_a = Vec2::Zero();
   }
   t.v_sum = t.v_a + t.v_rep + t.v_rep_human + t.v_rot + t.v_rot_human + t.v_escape;  // V_sum, eq. 11
@@ -584,7 +586,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
       // First escape toward the freer side, later ones alternate.
       escape_side_ = (escapes_used_ == 1) ? freerSide(perception) : -escape_side_;
       escape_until_s_ = now_s + sp.escape_time_s;
-      escape_start_d_goal_m_ = d_goal;
+      escape_leave_d_goal_m_ = std::min(d_goal, stuck_detector_.bestGoalDistance()) - sp.min_progress_m;
+      follower_.reset();
     }
   }
 

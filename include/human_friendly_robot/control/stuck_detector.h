@@ -34,16 +34,22 @@ struct StuckParams
   /// escape_until_progress ends it earlier).
   double escape_time_s = 3.0;
   double escape_speed_m_s = 0.25;      ///< speed of the escape's tangential term [m/s]
-  /// True: the escape follows the nearest obstacle's boundary on its side
-  /// (V_rot turns the same way) and ends as soon as the robot is
-  /// min_progress_m closer to the goal than where the escape began (the leave
-  /// condition of Bug-type boundary following, Lumelsky & Stepanov 1987), or
-  /// after escape_time_s. False: it always lasts escape_time_s.
+  /// True: the escape follows one obstacle's boundary on its side
+  /// (BoundaryFollower; V_rot turns the same way) and ends as soon as the
+  /// robot is min_progress_m closer to the goal than anywhere in the stuck
+  /// window before it (the leave condition of Bug-type boundary following,
+  /// Lumelsky & Stepanov 1987), or after escape_time_s. False: a turn along
+  /// the nearest obstacle for escape_time_s.
   bool escape_until_progress = true;
   /// With escape_until_progress: the escape term also steers toward (or away
   /// from) the followed obstacle so its clearance stays near this [m], > 0;
   /// without it the robot drifts off the boundary it is meant to follow.
   double follow_clearance_m = 0.35;
+  /// With escape_until_progress: an echo within this of the followed
+  /// boundary point continues that boundary (BoundaryFollower) [m], > 0.
+  /// Sonar echoes along a wall step by up to ~0.4 m between beams; the next
+  /// obstacle round a wall's end is usually further.
+  double follow_jump_m = 0.5;
   int max_escapes = 2;                 ///< stuck again after this many escapes -> STOPPED(STUCK)
 
   /// Every problem with the values; empty when valid.
@@ -73,6 +79,9 @@ public:
   /// [rad/s]. @return the failure seen, NONE while moving well or when disabled.
   /// The detector must be reset() after a failure was handled.
   StuckKind update(double now_s, double d_goal_m, double omega_rad_s);
+
+  /// The smallest goal distance since reset(), to within min_progress_m [m].
+  double bestGoalDistance() const { return best_d_goal_m_; }
 
   /// Turning-direction flips inside the current window.
   int recentFlips(double now_s) const;

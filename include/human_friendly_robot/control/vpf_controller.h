@@ -8,6 +8,7 @@
 #include "human_friendly_robot/common/geometry.h"
 #include "human_friendly_robot/common/perception.h"
 #include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/control/boundary_follower.h"
 #include "human_friendly_robot/control/vpf_params.h"
 
 #include <cstdint>
@@ -186,7 +187,10 @@ private:
   int escapes_used_ = 0;
   int escape_side_ = 0;
   double escape_until_s_ = -std::numeric_limits<double>::infinity();
-  double escape_start_d_goal_m_ = 0.0;  ///< d_goal when the running escape began [m]
+  /// Leave distance of the running escape: the best d_goal of the stuck
+  /// window it began in, less min_progress_m [m].
+  double escape_leave_d_goal_m_ = 0.0;
+  BoundaryFollower follower_;
 
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
   Perception no_humans_;           ///< perception with HUMAN turned into OBJECT (human_priority false)

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace hfr::control;
 
 namespace {
@@ -83,5 +85,6 @@ TEST(StuckDetector, ParamsValidateEveryProblem)
   p.oscillation_flips = 1;
   p.progress_window_s = 0.0;
   p.max_escapes = -1;
-  EXPECT_EQ(p.validate().size(), 3u);
+  p.follow_jump_m = std::nan("");
+  EXPECT_EQ(p.validate().size(), 4u);
 }

@@ -30,7 +30,7 @@ vpf:
   human_zone: {zone: {radius_m: 0.35}}
   limits: {max_speed_m_s: 0.4}
   governor: {enabled: false, human_speed_m_s: 2.0}
-  stuck: {oscillation_flips: 8, escape_enabled: false}
+  stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3}
 robot: {radius_m: 0.2}
@@ -50,6 +50,7 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.governor.human_speed_m_s, 2.0, EQ_TOL);
   EXPECT_EQ(p.stuck.oscillation_flips, 8);
   EXPECT_FALSE(p.stuck.escape_enabled);
+  EXPECT_NEAR(p.stuck.follow_jump_m, 0.4, EQ_TOL);
   EXPECT_NEAR(p.gnron.exponent, 1.5, EQ_TOL);
   EXPECT_NEAR(p.compact_object.margin_m, 0.3, EQ_TOL);
   EXPECT_EQ(p.compact_object.max_zones, 3);
