@@ -75,6 +75,14 @@ vpf:
     # Suites: contacts 37 (28 runs) -> 27 (22) and 38 (20) -> 38 (20),
     # obstacle contacts 5 -> 3 and 2 -> 0; time within 0.45 m 4.99 -> 5.38 %.
     obstacle_margin_m: 0.08
+    # Turn along anything not HUMAN closer than 0.08 + 0.1 m instead of
+    # pushing V_sum into it: a still person's repulsion held a robot in a
+    # corner for 20 s (gen_0118_crowd). Suites 2024 / 99: time within 0.45 m
+    # 3.17 / 3.42 % -> 2.70 / 3.24 %, human contacts 13 (9 runs) / 20 (9) ->
+    # 12 (8) / 19 (9); the paper's scenario 15 -> 16 of 20 seeds, u_trap
+    # 20 -> 19 (seed 17 touches the trap's wall). 0 instead of 0.1: the
+    # paper's scenario 13 (docs/benchmark.md, "Seventh round").
+    slide_band_m: 0.1
   stuck:
     # Boundary-following escape (ends on progress toward the goal); a U trap
     # needs more than the default 3 s and 0.25 m/s to get round an arm.

@@ -75,6 +75,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   g.get("shape_attraction", p.governor.shape_attraction);
   g.get("obstacle_stop", p.governor.obstacle_stop);
   g.get("obstacle_margin_m", p.governor.obstacle_margin_m);
+  g.get("slide_band_m", p.governor.slide_band_m);
   g.finish();
 
   YamlReader s = r.child("stuck");

@@ -76,6 +76,7 @@ std::vector<std::string> GovernorParams::validate() const
   if (!(std::isfinite(unknown_half_angle_rad) && unknown_half_angle_rad > 0.0 && unknown_half_angle_rad <= PI))
     e.push_back("unknown_half_angle_rad must be in (0, pi]");
   if (!(std::isfinite(obstacle_margin_m) && obstacle_margin_m >= 0.0)) e.push_back("obstacle_margin_m must be >= 0 m");
+  if (!std::isfinite(slide_band_m)) e.push_back("slide_band_m must be finite (< 0 = off)");
   return e;
 }
 

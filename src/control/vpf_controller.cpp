@@ -265,6 +265,19 @@ void VpfController::shapeAttraction(const Perception& perception, Vec2& v_a) con
     if (z.decision == ZoneClass::HUMAN) cut(z.range_m, z.bearing_rad);
 }
 
+void VpfController::slideAlongObstacles(const Perception& perception, Vec2& v_sum) const
+{
+  const GovernorParams& g = params_.governor;
+  const double within_m = robot_.radius_m + g.obstacle_margin_m + g.slide_band_m;
+  for (const ZoneReport& z : perception.zones)
+  {
+    if (!(z.range_m < within_m) || z.decision == ZoneClass::FREE || z.decision == ZoneClass::HUMAN) continue;
+    const Vec2 u = bearingUnit(z.bearing_rad);
+    const double toward = v_sum.dot(u);
+    if (toward > 0.0) v_sum -= toward * u;
+  }
+}
+
 int VpfController::freerSide(const Perception& perception) const
 {
   double left = INF, right = INF;
@@ -533,6 +546,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     t.v_a = Vec2::Zero();
   }
   t.v_sum = t.v_a + t.v_rep + t.v_rep_human + t.v_rot + t.v_rot_human + t.v_escape;  // V_sum, eq. 11
+  if (params_.governor.enabled && params_.governor.slide_band_m >= 0.0) slideAlongObstacles(perception, t.v_sum);
 
   // V_sum -> differential drive: drive along it when it points ahead, turn
   // toward it; when it points well behind and reversing is allowed, back

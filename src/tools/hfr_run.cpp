@@ -9,10 +9,13 @@
 //
 // --trace (in process) writes one CSV row per sensor frame: the ground truth
 // (robot pose, human positions), fusion's zone decisions (one letter per zone:
-// F free, O object, H human, U unknown; lower case = no echo in the zone), the
-// echoes that moved (m, see evidence::MotionCue), the nearest human and obstacle, and the command with the
-// controller's case and the governor's speed cap (99 = none) and its cause, and the
-// velocity terms V_a, V_rephuman, V_roth and V_sum in the robot frame ("x y" each).
+// F free, O object, H human, S human by the still-person memory, U unknown;
+// lower case = no echo in the zone), the echoes that moved (m, see
+// evidence::MotionCue), the nearest human and obstacle, and the command with
+// the controller's case and the governor's speed cap (99 = none) and its
+// cause, the velocity terms V_a, V_rephuman, V_roth and V_sum in the robot
+// frame ("x y" each)
+// and whether the stuck escape runs (1/0).
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -118,7 +121,7 @@ char zoneLetter(const hfr::ZoneReport& z)
   {
     case hfr::ZoneClass::FREE: return echo ? 'F' : 'f';
     case hfr::ZoneClass::OBJECT: return echo ? 'O' : 'o';
-    case hfr::ZoneClass::HUMAN: return echo ? 'H' : 'h';
+    case hfr::ZoneClass::HUMAN: return z.still_person ? 'S' : (echo ? 'H' : 'h');  // S: fusion's still-person memory
     default: return echo ? 'U' : 'u';
   }
 }

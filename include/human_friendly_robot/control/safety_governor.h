@@ -50,6 +50,13 @@ struct GovernorParams
   /// case of eq. 11 (obstacle terms suppressed) without weakening human priority.
   bool obstacle_stop = true;
   double obstacle_margin_m = 0.03;        ///< clearance left in front of an obstacle at standstill [m]
+  /// >= 0: V_sum (eq. 11) loses its component toward every echo not decided
+  /// HUMAN whose clearance is below obstacle_margin_m + slide_band_m [m], so
+  /// the robot turns along what obstacle_stop would halt it at instead of
+  /// standing with V_sum pointing into it (a robot pushed into a corner by a
+  /// person's repulsion waited there 20 s). < 0 (the default): off, the
+  /// paper's V_sum.
+  double slide_band_m = -1.0;
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;

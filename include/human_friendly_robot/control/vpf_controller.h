@@ -162,6 +162,8 @@ private:
   void passTerm(const Perception& perception, const Vec2& goal_local, double now_s, VpfTerms& terms);
   /// Cuts V_a's component toward every HUMAN zone to the governor's approach cap.
   void shapeAttraction(const Perception& perception, Vec2& v_a) const;
+  /// Removes V_sum's component toward every non-HUMAN echo inside the governor's slide band.
+  void slideAlongObstacles(const Perception& perception, Vec2& v_sum) const;
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

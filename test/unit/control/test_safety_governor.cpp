@@ -144,5 +144,9 @@ TEST(SafetyGovernor, ParamsValidateEveryProblem)
   p.braking_decel_m_s2 = 0.0;
   p.margin_m = -1.0;
   p.unknown_half_angle_rad = 0.0;
-  EXPECT_EQ(p.validate().size(), 3u);
+  p.slide_band_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(p.validate().size(), 4u);
+  p = GovernorParams();
+  p.slide_band_m = -1.0;  // off
+  EXPECT_TRUE(p.validate().empty());
 }

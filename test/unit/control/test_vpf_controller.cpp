@@ -827,3 +827,31 @@ TEST(VpfController, StillPersonMarginMustBeFinite)
   params.still_person_margin_m = -1.0;  // negative is the documented "treat as HUMAN"
   EXPECT_TRUE(params.validate().empty());
 }
+
+TEST(VpfController, SlideBandTurnsVsumAlongWhatTheGovernorWouldStopAt)
+{
+  // A person close behind pushes the robot forward (the human case: obstacle
+  // terms suppressed); a thing ahead-left is 0.1 m away, inside 0.08 + 0.1 m.
+  const Vec2 goal(6.0, 0.0);
+  const Vec2 ahead_left = bearingUnit(PI / 4.0);
+  auto vsum = [&](double band_m, hfr::ZoneClass thing, double thing_clearance_m) {
+    VpfParams params;
+    params.governor.obstacle_margin_m = 0.08;
+    params.governor.slide_band_m = band_m;
+    VpfController c(params, robot());
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.3, PI);
+    put(p, thing, robot().radius_m + thing_clearance_m, PI / 4.0);
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), goal, p, 0.0);
+    EXPECT_EQ(out.vpf_case, VpfCase::HUMAN);
+    return out.terms.v_sum;
+  };
+  EXPECT_GT(vsum(-1.0, hfr::ZoneClass::OBJECT, 0.1).dot(ahead_left), 0.1);  // off: into it
+  const Vec2 slid = vsum(0.1, hfr::ZoneClass::OBJECT, 0.1);
+  EXPECT_NEAR(slid.dot(ahead_left), 0.0, EQ_TOL);  // along it...
+  EXPECT_GT(slid.dot(bearingUnit(-PI / 4.0)), 0.1);  // ...ahead-right, away from the person
+  EXPECT_NEAR(vsum(0.1, hfr::ZoneClass::UNKNOWN, 0.1).dot(ahead_left), 0.0, EQ_TOL);
+  // Beyond the band V_sum is kept; a person there is the human terms' business.
+  EXPECT_GT(vsum(0.1, hfr::ZoneClass::OBJECT, 0.3).dot(ahead_left), 0.1);
+  EXPECT_TRUE(vsum(0.1, hfr::ZoneClass::HUMAN, 0.1).isApprox(vsum(-1.0, hfr::ZoneClass::HUMAN, 0.1)));
+}

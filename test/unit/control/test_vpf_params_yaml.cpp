@@ -29,7 +29,7 @@ vpf:
           human_pass_gain: 2.0, human_pass_half_angle_rad: 0.5}
   human_zone: {zone: {radius_m: 0.35}}
   limits: {max_speed_m_s: 0.4}
-  governor: {enabled: false, human_speed_m_s: 2.0}
+  governor: {enabled: false, human_speed_m_s: 2.0, slide_band_m: 0.2}
   stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3}
@@ -48,6 +48,7 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.limits.max_speed_m_s, 0.4, EQ_TOL);
   EXPECT_FALSE(p.governor.enabled);
   EXPECT_NEAR(p.governor.human_speed_m_s, 2.0, EQ_TOL);
+  EXPECT_NEAR(p.governor.slide_band_m, 0.2, EQ_TOL);
   EXPECT_EQ(p.stuck.oscillation_flips, 8);
   EXPECT_FALSE(p.stuck.escape_enabled);
   EXPECT_NEAR(p.stuck.follow_jump_m, 0.4, EQ_TOL);
