@@ -1,5 +1,7 @@
 #include "human_friendly_robot/control/boundary_follower.h"
 
+#include "human_friendly_robot/control/vpf_terms.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -50,8 +52,7 @@ Vec2 BoundaryFollower::velocity(const Pose2& pose, const Perception& perception,
   }
   if (!(toward.norm() > 0.0)) toward = Vec2::UnitX();
   toward.normalize();
-  const Vec2 tangent = side > 0 ? Vec2(-toward.y(), toward.x()) : Vec2(toward.y(), -toward.x());
-  return params_.escape_speed_m_s * (tangent + radial * toward).normalized();
+  return params_.escape_speed_m_s * (perpendicular(toward, side) + radial * toward).normalized();
 }
 
 }  // namespace hfr::control

@@ -540,8 +540,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     {
       // A fixed-time turn along the nearest obstacle (or across the goal line).
       const Vec2 toward = obstacle.valid ? bearingUnit(obstacle.bearing_rad) : goal_local.normalized();
-      t.v_escape = sp.escape_speed_m_s *
-                   (escape_side_ > 0 ? Vec2(-toward.y(), toward.x()) : Vec2(toward.y(), -toward.x()));
+      t.v_escape = sp.escape_speed_m_s * perpendicular(toward, escape_side_);
     }
     t.v_a = Vec2::Zero();
   }

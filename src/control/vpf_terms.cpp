@@ -84,9 +84,7 @@ Vec2 rotationalVelocity(double gain, double d_obs_m, double bearing_rad, double 
                         int side)
 {
   if (side == 0) return Vec2::Zero();
-  const Vec2 o = bearingUnit(bearing_rad);
-  const Vec2 tangent = (side > 0) ? Vec2(-o.y(), o.x()) : Vec2(o.y(), -o.x());
-  return repulsiveSpeed(gain, d_obs_m, decay_m, min_distance_m) * tangent;
+  return repulsiveSpeed(gain, d_obs_m, decay_m, min_distance_m) * perpendicular(bearingUnit(bearing_rad), side);
 }
 
 double goalSide(double bearing_rad, const Vec2& goal_local_m)

@@ -97,6 +97,12 @@ inline Vec2 bearingUnit(double bearing_rad) { return Vec2(std::cos(bearing_rad),
 /// detection at @p bearing_rad straight away from it [m/s] (base_link).
 Vec2 repulsiveVelocity(double gain, double d_obs_m, double bearing_rad, double decay_m, double min_distance_m);
 
+/// @p toward turned by +90 deg for @p side > 0 (counter-clockwise), by -90 deg otherwise.
+inline Vec2 perpendicular(const Vec2& toward, int side)
+{
+  return side > 0 ? Vec2(-toward.y(), toward.x()) : Vec2(toward.y(), -toward.x());
+}
+
 /// Rotational term (eq. 10): magnitude repulsiveSpeed(), perpendicular to the
 /// detection's direction; @p side +1 turns the direction counter-clockwise
 /// (passing the detection on its left), -1 clockwise, 0 gives zero [m/s].
