@@ -22,10 +22,12 @@
   <arg name="cpu" default="first" doc="run the simulator and the nodelet manager on this CPU: a number, first (allowed), none"/>
   <arg name="pin" value="$(find human_friendly_robot)/scripts/pin_cpu $(arg cpu)"/>
   <arg name="sim_required" default="true" doc="end the whole launch when the scenario ends"/>
+  <arg name="manager" default="hfr_manager" doc="the stack's nodelet manager (robot.launch)"/>
 
   <param name="/use_sim_time" value="true"/>
 
   <include file="$(find human_friendly_robot)/launch/robot.launch">
+    <arg name="manager" value="$(arg manager)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
     <arg name="robot_config" value="$(arg robot_config)"/>
     <arg name="bridge_config" value="$(arg bridge_config)"/>
@@ -53,5 +55,6 @@
     <rosparam param="snapshot_times_s" subst_value="true">$(arg snapshot_times)</rosparam>
     <param name="trajectory_png" value="$(arg trajectory_png)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="stack_node" value="$(arg manager)"/>
   </node>
 </launch>

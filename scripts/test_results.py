@@ -7,6 +7,8 @@ import pathlib
 import sys
 import xml.etree.ElementTree as ET
 
+MAX_DETAIL_LINES = 8  # of each failure's message, so that a CI excerpt says why
+
 
 def main(folder):
     passed, failed, skipped = 0, [], 0
@@ -24,8 +26,10 @@ def main(folder):
             name = f"{f.stem}: {case.get('classname', '')}.{case.get('name', '')}"
             problems = case.findall("failure") + case.findall("error")
             if problems:
-                detail = (problems[0].get("message") or problems[0].text or "").strip().splitlines()
-                failed.append(name + (f" -- {detail[0]}" if detail else ""))
+                # gtest's first line is file:line; the reason follows it.
+                text = problems[0].text or problems[0].get("message") or ""
+                detail = [l.strip() for l in text.strip().splitlines() if l.strip()][:MAX_DETAIL_LINES]
+                failed.append(name + (" -- " + "\n    ".join(detail) if detail else ""))
             elif case.findall("skipped") or case.get("status") == "notrun":
                 skipped += 1
             else:

@@ -9,11 +9,15 @@
 
 #include <geometry_msgs/PoseStamped.h>
 #include <human_friendly_robot/GroundTruth.h>
+#include <ros/master.h>
 #include <rosgraph_msgs/Clock.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <set>
 #include <thread>
 
 namespace hfr {
@@ -53,6 +57,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
     r.get("pixels_per_m", o.pixels_per_m);
     r.get("world_frame", o.world_frame);
     r.get("seed", o.seed);
+    r.get("stack_node", o.stack_node);
     config::YamlReader robot = r.child("robot");
     config::read(robot, robot_);
     if (o.time_mode != "lockstep" && o.time_mode != "realtime")
@@ -164,6 +169,45 @@ void SimRos::publishClock()
 
 bool SimRos::stackUp() const { return host_alive_ && zones_sub_.getNumPublishers() > 0; }
 
+std::vector<std::string> SimRos::unconnectedStackInputs() const
+{
+  const std::string node = ros::names::resolve(options_.stack_node);
+  XmlRpc::XmlRpcValue args, response, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, response, payload, false) ||
+      payload.getType() != XmlRpc::XmlRpcValue::TypeString)
+    return {"no node " + node + " at the master"};
+  // http://host:port/
+  const std::string uri = payload;
+  const std::size_t host_at = uri.find("://"), port_at = uri.rfind(':');
+  if (host_at == std::string::npos || port_at == std::string::npos || port_at <= host_at + 3)
+    return {"unreadable URI " + uri + " of " + node};
+  const std::string host = uri.substr(host_at + 3, port_at - host_at - 3);
+  const int port = std::atoi(uri.c_str() + port_at + 1);
+  XmlRpc::XmlRpcClient client(host.c_str(), port, "/");
+  XmlRpc::XmlRpcValue request, info;
+  request[0] = ros::this_node::getName();
+  const bool ok = client.execute("getBusInfo", request, info) && info.getType() == XmlRpc::XmlRpcValue::TypeArray &&
+                  info.size() == 3 && info[2].getType() == XmlRpc::XmlRpcValue::TypeArray;
+  client.close();
+  if (!ok) return {"no getBusInfo from " + node};
+  // Each connection: [id, peer, direction "i"/"o", transport, topic, connected].
+  std::set<std::string> inbound;
+  for (int i = 0; i < info[2].size(); ++i)
+  {
+    XmlRpc::XmlRpcValue& c = info[2][i];
+    if (c.getType() == XmlRpc::XmlRpcValue::TypeArray && c.size() >= 5 &&
+        c[2].getType() == XmlRpc::XmlRpcValue::TypeString && c[4].getType() == XmlRpc::XmlRpcValue::TypeString &&
+        std::string(c[2]) == "i")
+      inbound.insert(std::string(c[4]));
+  }
+  std::vector<std::string> missing;
+  for (const char* topic : {"sensor_frame", "odom", "human_zones", "cmd_vel"})
+    if (!inbound.count(ros::names::resolve(topic))) missing.push_back(ros::names::resolve(topic));
+  return missing;
+}
+
 bool SimRos::waitForStack()
 {
   // The map -> odom transform is the start pose: odometry starts at zero there.
@@ -209,6 +253,26 @@ bool SimRos::waitForStack()
                          : host_alive_ ? "fusion's human_zones did not connect"
                                        : "no HEARTBEAT_HOST from the bridge";
       ROS_ERROR_STREAM("simulator: " << what << " within " << options_.startup_timeout_s << " s");
+      return false;
+    }
+  }
+  // 3. The stack's own links are connected: a subscription made before its
+  //    publisher was advertised connects later, and a frame sent before
+  //    then is lost (a missed cycle that shifts the whole run).
+  if (!options_.stack_node.empty())
+  {
+    std::vector<std::string> missing = unconnectedStackInputs();
+    while (!missing.empty() && ros::ok() && wallNow() < deadline)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      missing = unconnectedStackInputs();
+    }
+    if (!missing.empty())
+    {
+      std::string what;
+      for (const std::string& m : missing) what += (what.empty() ? "" : ", ") + m;
+      ROS_ERROR_STREAM("simulator: " << options_.stack_node << " still lacks " << what << " after "
+                                     << options_.startup_timeout_s << " s");
       return false;
     }
   }

@@ -25,7 +25,10 @@
 /// `lockstep_timeout_s`, `startup_timeout_s`, `lcm_url`, `results` (JSON
 /// file), `video` (.avi), `snapshot_dir` + `snapshot_times_s` (PNG files),
 /// `trajectory_png`, `pixels_per_m`, `seed` (>= 0 overrides the scenario's),
-/// `robot/*` (config/robot.yaml).
+/// `stack_node` (the nodelet manager; the run starts only once its
+/// subscriptions of the frame -> command chain are connected, so a slow
+/// start cannot cost the first frames and shift a lockstep run), `robot/*`
+/// (config/robot.yaml).
 #pragma once
 
 #include "human_friendly_robot/bridge/lcm_link.h"
@@ -80,11 +83,18 @@ private:
     double pixels_per_m = 80.0;
     std::string world_frame = "map";
     int seed = -1;  ///< >= 0 replaces the scenario's seed (repeated runs)
+    /// Node whose subscriptions of the frame -> command chain must be
+    /// connected before the run starts (the nodelet manager); empty = no check.
+    std::string stack_node;
   };
 
   /// The bridge heartbeats and fusion's human_zones are connected (mutex_ held).
   bool stackUp() const;
   bool waitForStack();
+  /// The chain's topics (sensor_frame, odom, human_zones, cmd_vel) that
+  /// options_.stack_node subscribes without a connected publisher yet, from
+  /// its XML-RPC getBusInfo; a failed query is reported as the one entry.
+  std::vector<std::string> unconnectedStackInputs() const;
   void publishFrameOutputs(const sim::StepOutput& out);
   void publishClock();
   void publishGroundTruth();
