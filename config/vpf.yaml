@@ -88,8 +88,9 @@ vpf:
     # needs more than the default 3 s and 0.25 m/s to get round an arm.
     # Since it follows one boundary held in odom (follow_jump_m, default
     # 0.5 m) instead of each frame's nearest echo, u_trap passes 20 of 20
-    # seeds (was 7: the robot left the trap's arm for the room's wall and
-    # went round the room), goal at 34-50 s instead of 58-85 s.
+    # seeds (19 with governor/slide_band_m; was 7: the robot left the trap's
+    # arm for the room's wall and went round the room), goal at 34-50 s
+    # instead of 58-85 s.
     escape_time_s: 25.0
     escape_speed_m_s: 0.6
     follow_clearance_m: 0.3

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hfr::control {
 
@@ -22,7 +23,7 @@ void BoundaryFollower::track(const Pose2& pose, const Perception& perception)
   for (const ZoneReport& z : perception.zones)
   {
     if (!std::isfinite(z.range_m) || z.decision == ZoneClass::FREE || z.decision == ZoneClass::HUMAN) continue;
-    const Vec2 p = pose.toParent(z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad)));
+    const Vec2 p = pose.toParent(z.range_m * bearingUnit(z.bearing_rad));
     const bool continues = !has_point_ || (p - point_odom_).norm() <= params_.follow_jump_m ||
                            z.range_m < robot_radius_m_ + params_.follow_clearance_m;
     if (continues && z.range_m < best_m)

@@ -14,8 +14,7 @@
 // evidence::MotionCue), the nearest human and obstacle, and the command with
 // the controller's case and the governor's speed cap (99 = none) and its
 // cause, the velocity terms V_a, V_rephuman, V_roth and V_sum in the robot
-// frame ("x y" each)
-// and whether the stuck escape runs (1/0).
+// frame ("x y" each) and whether the stuck escape runs (1/0).
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),

@@ -7,10 +7,10 @@
 /// lies beyond (in a U trap, the room's wall 1 m further on) or vanishes
 /// between two sonar beams, and a follower that takes each frame's nearest
 /// echo leaves the trap's wall and goes round the room instead. Each frame
-/// the point moves to the nearest echo that continues the same boundary
-/// (within follow_jump_m of it) or that is nearer than it (a wall ahead, an
-/// inner corner); with no such echo it stays where it was, so the robot keeps
-/// turning round it.
+/// the point moves only nearer to the robot, to the nearest echo that
+/// continues the same boundary (within follow_jump_m of it) or that is
+/// nearer than the following distance (a wall ahead, an inner corner); with
+/// no such echo it stays where it was, so the robot keeps turning round it.
 #pragma once
 
 #include "human_friendly_robot/common/geometry.h"
