@@ -10,3 +10,4 @@ uint32 human_contacts                      # contact events so far
 uint32 obstacle_contacts
 float32 min_human_clearance_m              # body surface to body surface, so far [m]
 bool goal_reached
+uint32 missed_cycles                       # lockstep frames the stack did not answer in time, so far

@@ -345,6 +345,7 @@ void SimRos::publishGroundTruth()
   gt->obstacle_contacts = static_cast<uint32_t>(mt.obstacle_contacts);
   gt->min_human_clearance_m = static_cast<float>(mt.min_human_clearance_m);
   gt->goal_reached = mt.reached_goal;
+  gt->missed_cycles = static_cast<uint32_t>(missed_cycles_);
   truth_pub_.publish(boost::shared_ptr<const human_friendly_robot::GroundTruth>(gt));
 }
 

@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 
 namespace {
@@ -27,6 +29,7 @@ struct Watcher
   double robot_radius_m = hfr::RobotConfig::reference().radius_m;
   hfr::sim::RunMetrics m;
   int messages = 0;
+  uint32_t missed_cycles = 0;  ///< the simulator's count (lockstep)
   double last_stamp_s = 0.0;
   bool has_last_ = false;
   double last_x = 0.0, last_y = 0.0;
@@ -62,6 +65,7 @@ struct Watcher
       if (f.active(t) && speed >= STALL_SPEED_M_S) m.max_fault_stop_s = std::max(m.max_fault_stop_s, t - f.from_s);
     m.human_contacts = static_cast<int>(gt->human_contacts);
     m.obstacle_contacts = static_cast<int>(gt->obstacle_contacts);
+    missed_cycles = gt->missed_cycles;
   }
 };
 
@@ -89,9 +93,16 @@ TEST(Scenario, FullStackMeetsTheExpectations)
   ASSERT_GT(w.messages, 0) << "no ground truth: the simulator or the stack did not start";
   ROS_INFO_STREAM("scenario " << w.scenario.name << ": sim " << w.m.sim_time_s << " s, reached "
                               << w.m.reached_goal << ", min human clearance " << w.m.min_human_clearance_m
-                              << " m, contacts " << w.m.human_contacts << "/" << w.m.obstacle_contacts);
+                              << " m, contacts " << w.m.human_contacts << "/" << w.m.obstacle_contacts
+                              << ", missed cycles " << w.missed_cycles);
+  // A missed cycle (no motor command within lockstep_timeout_s) shifts the
+  // run: said with every failure, so a CI log tells a slow host from a
+  // change of behaviour.
+  char context[96];
+  std::snprintf(context, sizeof(context), " (sim %.2f s, path %.2f m, %u missed lockstep cycles)", w.m.sim_time_s,
+                w.m.path_length_m, static_cast<unsigned>(w.missed_cycles));
   for (const std::string& failure : hfr::sim::checkExpectations(w.scenario.expect, w.m))
-    ADD_FAILURE() << w.scenario.name << ": " << failure;
+    ADD_FAILURE() << w.scenario.name << ": " << failure << context;
 }
 
 int main(int argc, char** argv)
