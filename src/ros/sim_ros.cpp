@@ -169,6 +169,26 @@ void SimRos::publishClock()
 
 bool SimRos::stackUp() const { return host_alive_ && zones_sub_.getNumPublishers() > 0; }
 
+std::vector<std::string> topicsWithoutInbound(XmlRpc::XmlRpcValue bus_info, const std::vector<std::string>& topics)
+{
+  using V = XmlRpc::XmlRpcValue;
+  std::set<std::string> inbound;
+  if (bus_info.getType() == V::TypeArray && bus_info.size() == 3 && bus_info[2].getType() == V::TypeArray)
+  {
+    for (int i = 0; i < bus_info[2].size(); ++i)
+    {
+      V& c = bus_info[2][i];
+      if (c.getType() == V::TypeArray && c.size() >= 5 && c[2].getType() == V::TypeString &&
+          c[4].getType() == V::TypeString && std::string(c[2]) == "i")
+        inbound.insert(std::string(c[4]));
+    }
+  }
+  std::vector<std::string> missing;
+  for (const std::string& t : topics)
+    if (!inbound.count(t)) missing.push_back(t);
+  return missing;
+}
+
 std::vector<std::string> SimRos::unconnectedStackInputs() const
 {
   const std::string node = ros::names::resolve(options_.stack_node);
@@ -188,24 +208,12 @@ std::vector<std::string> SimRos::unconnectedStackInputs() const
   XmlRpc::XmlRpcClient client(host.c_str(), port, "/");
   XmlRpc::XmlRpcValue request, info;
   request[0] = ros::this_node::getName();
-  const bool ok = client.execute("getBusInfo", request, info) && info.getType() == XmlRpc::XmlRpcValue::TypeArray &&
-                  info.size() == 3 && info[2].getType() == XmlRpc::XmlRpcValue::TypeArray;
+  const bool ok = client.execute("getBusInfo", request, info);
   client.close();
   if (!ok) return {"no getBusInfo from " + node};
-  // Each connection: [id, peer, direction "i"/"o", transport, topic, connected].
-  std::set<std::string> inbound;
-  for (int i = 0; i < info[2].size(); ++i)
-  {
-    XmlRpc::XmlRpcValue& c = info[2][i];
-    if (c.getType() == XmlRpc::XmlRpcValue::TypeArray && c.size() >= 5 &&
-        c[2].getType() == XmlRpc::XmlRpcValue::TypeString && c[4].getType() == XmlRpc::XmlRpcValue::TypeString &&
-        std::string(c[2]) == "i")
-      inbound.insert(std::string(c[4]));
-  }
-  std::vector<std::string> missing;
-  for (const char* topic : {"sensor_frame", "odom", "human_zones", "cmd_vel"})
-    if (!inbound.count(ros::names::resolve(topic))) missing.push_back(ros::names::resolve(topic));
-  return missing;
+  std::vector<std::string> chain;
+  for (const char* topic : {"sensor_frame", "odom", "human_zones", "cmd_vel"}) chain.push_back(ros::names::resolve(topic));
+  return topicsWithoutInbound(info, chain);
 }
 
 bool SimRos::waitForStack()

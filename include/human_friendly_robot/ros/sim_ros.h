@@ -54,6 +54,12 @@
 
 namespace hfr {
 
+/// The names of @p topics that have no inbound ("i") connection in
+/// @p bus_info, a node's XML-RPC getBusInfo result [code, status,
+/// [[id, peer, direction, transport, topic, ...], ...]]; all of them when
+/// the result cannot be read.
+std::vector<std::string> topicsWithoutInbound(XmlRpc::XmlRpcValue bus_info, const std::vector<std::string>& topics);
+
 class SimRos
 {
 public:
