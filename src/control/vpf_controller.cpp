@@ -518,7 +518,9 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   if (!human.valid) passTerm(perception, goal_local, now_s, t);
 
   // Escape (beyond the paper): the attraction that led into the trap is
-  // replaced by motion along the nearest obstacle (or across the goal line).
+  // replaced by motion along one obstacle's boundary (BoundaryFollower; or,
+  // without escape_until_progress, along the nearest obstacle or across the
+  // goal line).
   const StuckParams& sp = params_.stuck;
   // Leave condition of the boundary-following escape: closer to the goal
   // than anywhere in the trap (Bug1/Bug2's leave rule).

@@ -10,13 +10,13 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <human_friendly_robot/GroundTruth.h>
 #include <ros/master.h>
+#include <ros/network.h>
 #include <rosgraph_msgs/Clock.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <thread>
 
@@ -198,14 +198,11 @@ std::vector<std::string> SimRos::unconnectedStackInputs() const
   if (!ros::master::execute("lookupNode", args, response, payload, false) ||
       payload.getType() != XmlRpc::XmlRpcValue::TypeString)
     return {"no node " + node + " at the master"};
-  // http://host:port/
   const std::string uri = payload;
-  const std::size_t host_at = uri.find("://"), port_at = uri.rfind(':');
-  if (host_at == std::string::npos || port_at == std::string::npos || port_at <= host_at + 3)
-    return {"unreadable URI " + uri + " of " + node};
-  const std::string host = uri.substr(host_at + 3, port_at - host_at - 3);
-  const int port = std::atoi(uri.c_str() + port_at + 1);
-  XmlRpc::XmlRpcClient client(host.c_str(), port, "/");
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(uri, host, port)) return {"unreadable URI " + uri + " of " + node};
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
   XmlRpc::XmlRpcValue request, info;
   request[0] = ros::this_node::getName();
   const bool ok = client.execute("getBusInfo", request, info);
