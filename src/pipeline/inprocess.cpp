@@ -1,11 +1,29 @@
 #include "human_friendly_robot/pipeline/inprocess.h"
 
+#include "human_friendly_robot/config/bridge_params_yaml.h"
+#include "human_friendly_robot/config/fusion_params_yaml.h"
+#include "human_friendly_robot/config/robot_config_yaml.h"
+#include "human_friendly_robot/config/vpf_params_yaml.h"
 #include "human_friendly_robot/sim/ground_truth.h"
 #include "human_friendly_robot/sim/simulator.h"
 
 #include <limits>
 
 namespace hfr::pipeline {
+
+PipelineParams loadPipelineParams(const std::string& dir)
+{
+  PipelineParams p;
+  p.robot = config::loadRobotConfig(config::loadFileOrThrow(dir + "/robot.yaml"), dir + "/robot.yaml");
+  p.fusion = config::loadFusionParams(config::loadFileOrThrow(dir + "/fusion.yaml"), dir + "/fusion.yaml");
+  p.vpf = config::loadVpfParams(config::loadFileOrThrow(dir + "/vpf.yaml"), dir + "/vpf.yaml", p.robot);
+  config::ReadErrors errors{dir + "/bridge.yaml", {}};
+  config::YamlReader top(config::loadFileOrThrow(dir + "/bridge.yaml"), "", errors);
+  config::YamlReader b = top.child("bridge");
+  config::read(b, p.bridge);
+  if (!errors.empty()) throw config::ConfigError(errors.items);
+  return p;
+}
 
 sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams& params,
                             const FrameObserver& observer, SingleSensorDetection* single)

@@ -2,15 +2,20 @@
 // sensors (8 sonars, 4 PIRs, default DISCOUNTED_MEMORY mode) and one two-source
 // Dempster combination. Prints median and p99 in nanoseconds.
 //
-// Usage: bench_fusion [samples] [fusion.yaml]   (defaults 20000, config/fusion.yaml:
-// run from the repository root). The second figure is the cycle as that file
-// configures it. Target: full cycle <= 5 us median. Wall-clock time is used here only; the
+// Usage: bench_fusion [samples] [config dir] [scenario.yaml]   (defaults 20000,
+// config, scenarios/two_humans_one_wall.yaml: run from the repository root).
+// Three cycle figures: default parameters on random frames; as the config
+// dir's fusion.yaml configures it on random frames with moving odometry (the
+// worst case: every echo jumps every frame, so every zone keeps deciding and
+// anchoring new people); and as configured on the frames the robot's sensors
+// gave in an in-process run of the scenario (the paper's by default).
+// Target: full cycle <= 5 us median. Wall-clock time is used here only; the
 // core itself never reads a clock.
 #include "human_friendly_robot/common/robot_config.h"
-#include "human_friendly_robot/config/fusion_params_yaml.h"
-#include "human_friendly_robot/config/yaml_reader.h"
 #include "human_friendly_robot/evidence/combination.h"
 #include "human_friendly_robot/evidence/fusion_cycle.h"
+#include "human_friendly_robot/pipeline/inprocess.h"
+#include "human_friendly_robot/sim/scenario.h"
 
 #include <algorithm>
 #include <chrono>
@@ -73,10 +78,10 @@ std::vector<SensorFrame> makeFrames(std::mt19937& rng)
 /// sizes the output and the caches. With @p moving the frames carry odometry
 /// of a robot driving at 0.5 m/s on a wide circle (what still-person tracking
 /// needs).
-Stats timeCycles(const FusionParams& params, std::vector<SensorFrame>& frames, int samples, bool moving,
-                 double& sink)
+Stats timeCycles(const FusionParams& params, const hfr::RobotConfig& robot, std::vector<SensorFrame>& frames,
+                 int samples, bool moving, double& sink)
 {
-  FusionCycle cycle(params, hfr::RobotConfig::reference());
+  FusionCycle cycle(params, robot);
   FusionOutput out;
   constexpr int WARMUP = 2000;
   std::vector<double> ns(samples);
@@ -96,28 +101,75 @@ Stats timeCycles(const FusionParams& params, std::vector<SensorFrame>& frames, i
   return summarise(ns);
 }
 
+/// The fusion inputs of an in-process run of @p scenario_file, in order.
+std::vector<SensorFrame> recordFrames(const std::string& scenario_file, const hfr::pipeline::PipelineParams& params)
+{
+  std::vector<SensorFrame> frames;
+  const hfr::sim::Scenario scenario = hfr::sim::loadScenario(scenario_file, params.robot.radius_m);
+  hfr::pipeline::runInProcess(scenario, params, [&](const hfr::sim::Simulator&, const hfr::pipeline::Pipeline& p) {
+    // A frame the bridge dropped leaves the previous input in place.
+    if (frames.empty() || p.fusionInput().stamp_s != frames.back().stamp_s) frames.push_back(p.fusionInput());
+  });
+  return frames;
+}
+
+/// Median and p99 of fuse() over the recorded @p frames, replayed in order
+/// as often as @p samples needs, each pass from a fresh cycle (built outside
+/// the timing) as the run's was.
+Stats timeReplay(const hfr::pipeline::PipelineParams& params, const std::vector<SensorFrame>& frames, int samples,
+                 double& sink)
+{
+  std::vector<double> ns;
+  ns.reserve(static_cast<std::size_t>(samples) + frames.size());
+  FusionOutput out;
+  while (ns.size() < static_cast<std::size_t>(samples))
+  {
+    FusionCycle cycle(params.fusion, params.robot);
+    for (const SensorFrame& f : frames)
+    {
+      const auto start = Clock::now();
+      cycle.fuse(f, out);
+      const auto stop = Clock::now();
+      ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
+      sink += out.perception.zones[ns.size() % 8].p_human;
+    }
+  }
+  return summarise(ns);
+}
+
+const char* verdict(const Stats& s) { return s.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED"; }
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
   const int samples = argc > 1 ? std::max(100, std::atoi(argv[1])) : 20000;
-  const std::string config_file = argc > 2 ? argv[2] : "config/fusion.yaml";
-  FusionParams shipped;
+  const std::string config_dir = argc > 2 ? argv[2] : "config";
+  const std::string scenario_file = argc > 3 ? argv[3] : "scenarios/two_humans_one_wall.yaml";
+  hfr::pipeline::PipelineParams shipped;
+  std::vector<SensorFrame> recorded;
   try
   {
-    shipped = hfr::config::loadFusionParams(hfr::config::loadFileOrThrow(config_file), config_file);
+    shipped = hfr::pipeline::loadPipelineParams(config_dir);
+    recorded = recordFrames(scenario_file, shipped);
   }
   catch (const std::exception& e)
   {
     std::fprintf(stderr, "bench_fusion: %s\n", e.what());
     return 2;
   }
+  if (recorded.empty())
+  {
+    std::fprintf(stderr, "bench_fusion: %s gave no sensor frames\n", scenario_file.c_str());
+    return 2;
+  }
   std::mt19937 rng(12345);
   std::vector<SensorFrame> frames = makeFrames(rng);
   double sink = 0.0;
   const FusionParams params;
-  const Stats c = timeCycles(params, frames, samples, false, sink);
-  const Stats ct = timeCycles(shipped, frames, samples, true, sink);
+  const Stats c = timeCycles(params, shipped.robot, frames, samples, false, sink);
+  const Stats ct = timeCycles(shipped.fusion, shipped.robot, frames, samples, true, sink);
+  const Stats cr = timeReplay(shipped, recorded, samples, sink);
 
   // Two sonar/PIR-like sources, varied so the compiler cannot fold them.
   std::vector<MassFunction> a(COMBINE_BATCH), b(COMBINE_BATCH);
@@ -138,13 +190,14 @@ int main(int argc, char** argv)
 
   const Stats d = summarise(combine_ns);
   std::printf("bench_fusion: %d samples\n", samples);
-  std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s): median %.0f ns, p99 %.0f ns  [target median <= %.0f ns: %s]\n",
-              hfr::evidence::toString(params.temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS,
-              c.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
-  std::printf("as %s configures it (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
-              config_file.c_str(), ct.median_ns, ct.p99_ns, ct.median_ns <= TARGET_CYCLE_NS ? "met" : "MISSED");
+  std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s), random frames: median %.0f ns, p99 %.0f ns  [target median <= %.0f ns: %s]\n",
+              hfr::evidence::toString(params.temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS, verdict(c));
+  std::printf("as %s/fusion.yaml configures it, random frames (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
+              config_dir.c_str(), ct.median_ns, ct.p99_ns, verdict(ct));
+  std::printf("as configured, the %zu frames of %s: median %.0f ns, p99 %.0f ns  [target: %s]\n", recorded.size(),
+              scenario_file.c_str(), cr.median_ns, cr.p99_ns, verdict(cr));
   std::printf("two-source Dempster combination (mean of %d per sample): median %.1f ns, p99 %.1f ns\n",
               COMBINE_BATCH, d.median_ns, d.p99_ns);
   std::printf("(checksum %.3f)\n", sink);
-  return c.median_ns <= TARGET_CYCLE_NS && ct.median_ns <= TARGET_CYCLE_NS ? 0 : 1;
+  return c.median_ns <= TARGET_CYCLE_NS && ct.median_ns <= TARGET_CYCLE_NS && cr.median_ns <= TARGET_CYCLE_NS ? 0 : 1;
 }

@@ -22,10 +22,7 @@
 // Khatib potential field (control::ApfController, default ApfParams).
 // After the table it prints aggregate metrics over all runs, including
 // detection precision/recall of fusion, PIR alone and sonar alone.
-#include "human_friendly_robot/config/bridge_params_yaml.h"
-#include "human_friendly_robot/config/fusion_params_yaml.h"
-#include "human_friendly_robot/config/robot_config_yaml.h"
-#include "human_friendly_robot/config/vpf_params_yaml.h"
+#include "human_friendly_robot/config/yaml_reader.h"
 #include "human_friendly_robot/pipeline/inprocess.h"
 #include "human_friendly_robot/sim/renderer.h"
 #include "human_friendly_robot/sim/simulator.h"
@@ -202,21 +199,6 @@ std::vector<std::string> expand(const std::string& path)
   return files;
 }
 
-/// The same config files the nodelets load, through the same loaders.
-hfr::pipeline::PipelineParams loadParams(const std::string& dir)
-{
-  hfr::pipeline::PipelineParams p;
-  p.robot = hfr::config::loadRobotConfig(hfr::config::loadFileOrThrow(dir + "/robot.yaml"), dir + "/robot.yaml");
-  p.fusion = hfr::config::loadFusionParams(hfr::config::loadFileOrThrow(dir + "/fusion.yaml"), dir + "/fusion.yaml");
-  p.vpf = hfr::config::loadVpfParams(hfr::config::loadFileOrThrow(dir + "/vpf.yaml"), dir + "/vpf.yaml", p.robot);
-  hfr::config::ReadErrors errors{dir + "/bridge.yaml", {}};
-  hfr::config::YamlReader top(hfr::config::loadFileOrThrow(dir + "/bridge.yaml"), "", errors);
-  hfr::config::YamlReader b = top.child("bridge");
-  hfr::config::read(b, p.bridge);
-  if (!errors.empty()) throw hfr::config::ConfigError(errors.items);
-  return p;
-}
-
 std::string readFile(const std::string& path)
 {
   std::ifstream f(path);
@@ -297,7 +279,7 @@ int main(int argc, char** argv)
   std::vector<hfr::sim::Scenario> scenarios;
   try
   {
-    params = loadParams(o.config_dir);
+    params = hfr::pipeline::loadPipelineParams(o.config_dir);
     if (o.controller == "vpf_no_priority") params.vpf.human_priority = false;
     if (o.controller == "apf") params.controller = hfr::pipeline::ControllerKind::APF;
     for (const auto& f : files) scenarios.push_back(hfr::sim::loadScenario(f, params.robot.radius_m));

@@ -9,6 +9,7 @@
 #include "human_friendly_robot/sim/scenario.h"
 
 #include <functional>
+#include <string>
 
 namespace hfr::sim {
 class Simulator;
@@ -35,6 +36,11 @@ struct SingleSensorDetection
 /// decision with the ground truth; latency is absent (no transport).
 /// @param single  if not null: also scores the single-sensor detectors
 /// @throws std::invalid_argument on invalid params or scenario.
+/// The same config files the nodelets load (robot.yaml, fusion.yaml, vpf.yaml
+/// and bridge.yaml in @p config_dir), through the same loaders.
+/// @throws config::ConfigError on a missing file or a bad key.
+PipelineParams loadPipelineParams(const std::string& config_dir);
+
 sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams& params,
                             const FrameObserver& observer = {}, SingleSensorDetection* single = nullptr);
 

@@ -61,6 +61,8 @@ public:
   /// the validator drops as a duplicate returns std::nullopt.
   std::optional<MotorCommand> onSensorFrame(const McuFrame& frame);
 
+  /// The last frame's fusion input (what FusionCycle::fuse() was given).
+  const evidence::SensorFrame& fusionInput() const { return fusion_in_; }
   const evidence::FusionOutput& fusion() const { return fusion_out_; }
   /// The fusion core (zone geometry and sensor footprints).
   const evidence::FusionCycle& fusionCycle() const { return fusion_; }
