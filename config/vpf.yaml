@@ -106,3 +106,14 @@ vpf:
     # 3.85 / 3.98 % -> 3.21 / 3.43 %, success 0.990 / 0.984 -> 0.990 / 0.986
     # (docs/benchmark.md, "Sixth round").
     margin_m: 0.25
+  prediction:
+    # Opt-in (control::PredictionParams): track the HUMAN echoes in odom and,
+    # when the command would come within 0.35 m of where a walker will be in
+    # the next 3 s, take the nearest command that does not. Off: with the
+    # tracker's estimates, suites 2024 / 99 measured human contacts 12 (8
+    # runs) / 19 (9) -> 21 (13) / 26 (18) and crossing 0 of 20 seeds. With
+    # the simulator's people instead (hfr_run --walker-truth) 1 (1) / 2 (2),
+    # time within 0.45 m 2.70 / 3.24 % -> 1.69 / 1.84 %: the choice works,
+    # the estimates from sonars 45 deg apart do not (median error across the
+    # line of sight 0.37 m/s). See docs/benchmark.md, "Eighth round".
+    enabled: false

@@ -20,6 +20,8 @@ float64 range_m           # nearest echo in the zone [m], +inf = none
 float64 bearing_rad       # bearing of that echo [rad]
 uint8 decision            # FREE / OBJECT / HUMAN / UNKNOWN
 bool still_person         # HUMAN because the echo is where a person stopped (silent PIRs)
+bool planar               # the echo is on one straight line with its neighbours' (a wall)
+bool arrived              # the echo's place was seen free before (it came there: not a wall)
 
 uint8 FREE=0
 uint8 OBJECT=1

@@ -108,6 +108,26 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   c.get("range_step_m", p.compact_object.range_step_m);
   c.finish();
 
+  YamlReader w = r.child("prediction");
+  control::PredictionParams& q = p.prediction;
+  w.get("enabled", q.enabled);
+  w.get("merge_m", q.merge_m);
+  w.get("gate_m", q.gate_m);
+  w.get("alpha", q.alpha);
+  w.get("beta", q.beta);
+  w.get("coast_s", q.coast_s);
+  w.get("min_track_age_s", q.min_track_age_s);
+  w.get("max_speed_m_s", q.max_speed_m_s);
+  w.get("body_radius_m", q.body_radius_m);
+  w.get("min_walker_speed_m_s", q.min_walker_speed_m_s);
+  w.get("horizon_s", q.horizon_s);
+  w.get("step_s", q.step_s);
+  w.get("min_clearance_m", q.min_clearance_m);
+  w.get("min_static_clearance_m", q.min_static_clearance_m);
+  w.get("speed_samples", q.speed_samples);
+  w.get("turn_samples", q.turn_samples);
+  w.finish();
+
   r.finish();
 }
 

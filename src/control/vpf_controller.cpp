@@ -76,7 +76,11 @@ const char* toString(VpfCase vpf_case)
 }
 
 VpfController::VpfController(const VpfParams& params, const RobotConfig& robot)
-  : params_(params), robot_(robot), stuck_detector_(params.stuck), follower_(params.stuck, robot.radius_m)
+  : params_(params),
+    robot_(robot),
+    stuck_detector_(params.stuck),
+    follower_(params.stuck, robot.radius_m),
+    walkers_(params.prediction, robot.sonars)
 {
   const std::vector<std::string> problems = params_.validate(robot_);
   if (!problems.empty())
@@ -107,6 +111,7 @@ void VpfController::reset()
   escapes_used_ = 0;
   escape_side_ = 0;
   escape_until_s_ = -INF;
+  walkers_.reset();
 }
 
 VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason, double now_s)
@@ -358,6 +363,7 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
                        nearestValid(perception.nearest_obstacle);
   for (const ZoneReport& z : perception.zones) perception_ok = perception_ok && zoneValuesValid(z);
   if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
+  if (params_.prediction.enabled && !has_walker_override_) walkers_.update(state.pose, perception, now_s);
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
   const Perception& p = params_.still_person_margin_m >= 0.0 ? stillPeopleAsObstacles(perception) : perception;
@@ -464,6 +470,43 @@ const Perception& VpfController::mirrored(const Perception& perception)
   return mirrored_;
 }
 
+void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v,
+                                 double& omega)
+{
+  const PredictionParams& p = params_.prediction;
+  PredictionScene& scene = walker_scene_;
+  scene.walker_positions.clear();
+  scene.walker_velocities.clear();
+  scene.statics.clear();
+  for (const WalkerTrack& t : has_walker_override_ ? walker_override_ : walkers_.tracks())
+  {
+    if ((!has_walker_override_ && !walkers_.confident(t)) || t.velocity_m_s.norm() < p.min_walker_speed_m_s) continue;
+    scene.walker_positions.push_back(state.pose.toLocal(t.position_m));
+    scene.walker_velocities.push_back(state.pose.rotateToLocal(t.velocity_m_s));
+  }
+  if (scene.walker_positions.empty()) return;
+  // Everything else the sonars see stands still; a walker's own echo is not
+  // something to keep clear of twice.
+  for (const ZoneReport& z : perception.zones)
+  {
+    if (!(z.range_m < INF) || z.decision == ZoneClass::FREE) continue;
+    const Vec2 e = z.range_m * bearingUnit(z.bearing_rad);
+    bool walker = false;
+    for (const Vec2& w : scene.walker_positions) walker = walker || (e - w).norm() <= p.body_radius_m + p.merge_m;
+    if (!walker) scene.statics.push_back(e);
+  }
+  const LimitParams& l = params_.limits;
+  const MotionLimits limits{l.max_speed_m_s,  l.max_angular_speed_rad_s,  l.max_accel_m_s2,
+                            l.max_decel_m_s2, l.max_angular_accel_rad_s2, robot_.radius_m};
+  const double v0 = has_prev_ ? prev_v_m_s_ : state.v_m_s;
+  const double omega0 = has_prev_ ? prev_omega_rad_s_ : state.omega_rad_s;
+  const DodgeChoice d = chooseCommand(p, limits, v0, omega0, v, omega, out.speed_cap.max_forward_m_s, scene);
+  out.predicted_clearance_m = d.clearance_m;
+  out.dodging = d.changed;
+  v = d.v_m_s;
+  omega = d.omega_rad_s;
+}
+
 VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
                               double now_s)
 {
@@ -560,12 +603,13 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   double v = c > 0.0 ? std::min(speed * c, v_mr) : (reverse ? std::max(speed * c, -v_rev) : 0.0);
   const double turn = reverse ? wrapAngle(heading - PI) : heading;
   double omega = speed > MIN_DIRECTION_M_S ? params_.limits.heading_gain_1_s * turn : 0.0;
-  limitCommand(state, now_s, v, omega);
-
-  // The governor is applied after the ramp: safety caps override smoothness.
   // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
   const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;
   out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
+  if (params_.prediction.enabled) dodgeWalkers(state, perception, out, v, omega);
+  limitCommand(state, now_s, v, omega);
+
+  // The governor is applied after the ramp: safety caps override smoothness.
   v = std::min(v, out.speed_cap.max_forward_m_s);
   if (v < 0.0)
   {

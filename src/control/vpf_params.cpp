@@ -72,6 +72,7 @@ std::vector<std::string> VpfParams::validate() const
   append("stuck.", stuck.validate(), e);
   append("gnron.", gnron.validate(), e);
   append("compact_object.", compact_object.validate(), e);
+  append("prediction.", prediction.validate(), e);
   if (!positiveFinite(goal_tolerance_m)) e.push_back("goal_tolerance_m must be > 0 m");
   if (!(std::isfinite(goal_reacquire_m) && goal_reacquire_m >= 0.0)) e.push_back("goal_reacquire_m must be >= 0 m");
   if (!positiveFinite(max_input_age_s)) e.push_back("max_input_age_s must be > 0 s");

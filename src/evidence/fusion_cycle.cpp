@@ -688,6 +688,8 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
       mem.last_human_s = frame.stamp_s;
     }
 
+    report.planar = zone_planar_[z] != 0;
+    report.arrived = arrived_here;
     if (params_.temporal.echo_hold_s > 0.0) holdEcho(frame, report, mem);
     mem.was_human = report.decision == ZoneClass::HUMAN && zone_has_echo_[z];
     if (report.decision == ZoneClass::HUMAN)

@@ -11,6 +11,10 @@
 
 namespace hfr::pipeline {
 
+namespace {
+constexpr double INF = std::numeric_limits<double>::infinity();
+}  // namespace
+
 PipelineParams loadPipelineParams(const std::string& dir)
 {
   PipelineParams p;
@@ -32,12 +36,22 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
   Pipeline pipeline(params);
   pipeline.setGoal(scenario.robot_start.toLocal(scenario.goal_m));
   sim::DetectionCounts detection;
+  std::vector<control::WalkerTrack> walkers;
   while (!simulator.done())
   {
     const sim::StepOutput& out = simulator.runToNextSensorFrame();
     for (const MotorState& s : out.motor_states) pipeline.onMotorState(s);
     for (const McuFrame& f : out.sensor_frames)
     {
+      if (params.walker_truth)
+      {
+        // Odom is the start pose's frame (odometry drift aside).
+        walkers.clear();
+        for (const sim::HumanState& h : simulator.world().humans())
+          walkers.push_back(control::WalkerTrack{scenario.robot_start.toLocal(h.position_m),
+                                                 scenario.robot_start.rotateToLocal(h.velocity_m_s), -INF, INF});
+        pipeline.overrideWalkers(walkers);
+      }
       if (const std::optional<MotorCommand> c = pipeline.onSensorFrame(f)) simulator.applyCommand(*c);
       const Perception& p = pipeline.fusion().perception;
       if (!p.trusted) continue;

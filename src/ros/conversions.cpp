@@ -97,6 +97,8 @@ void toMsg(const evidence::FusionOutput& fusion, const std_msgs::Header& header,
     z.bearing_rad = r.bearing_rad;
     z.decision = toMsg(r.decision);
     z.still_person = r.still_person;
+    z.planar = r.planar;
+    z.arrived = r.arrived;
   }
   msg.human_detected = p.nearest_human.valid;
   msg.human_range_m = p.nearest_human.range_m;
@@ -129,6 +131,8 @@ Perception fromMsg(const human_friendly_robot::HumanZones& msg)
     r.conflict = z.conflict;
     r.decision = fromMsg(z.decision);
     r.still_person = z.still_person != 0;
+    r.planar = z.planar != 0;
+    r.arrived = z.arrived != 0;
   }
   p.nearest_human = {msg.human_detected != 0, msg.human_range_m, msg.human_bearing_rad};
   p.nearest_obstacle = {msg.obstacle_detected != 0, msg.obstacle_range_m, msg.obstacle_bearing_rad};

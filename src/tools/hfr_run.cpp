@@ -59,6 +59,7 @@ struct Options
   std::string controller = "vpf";
   bool quiet = false;
   bool summary_only = false;
+  bool walker_truth = false;
 };
 
 /// Sums over all runs for the aggregate summary.
@@ -162,8 +163,20 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
     std::snprintf(buf, sizeof(buf), ",%.3f %.3f", v.x(), v.y());
     terms += buf;
   }
+  // Walkers followed for vpf/prediction, in the world frame: x y vx vy each.
+  std::string walkers;
+  const hfr::control::WalkerTracker& tracker = p.vpf().walkers();
+  for (const hfr::control::WalkerTrack& t : tracker.tracks())
+  {
+    if (!tracker.confident(t)) continue;
+    const hfr::Vec2 w = sc.robot_start.toParent(t.position_m);
+    const hfr::Vec2 v = sc.robot_start.rotateToParent(t.velocity_m_s);
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f", walkers.empty() ? "" : " ", w.x(), w.y(), v.x(), v.y());
+    walkers += buf;
+  }
   out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle)
-      << ',' << cmd << ',' << humans << terms << ',' << (c.escaping ? 1 : 0) << '\n';
+      << ',' << cmd << ',' << humans << terms << ',' << (c.escaping ? 1 : 0) << ',' << (c.dodging ? 1 : 0) << ',' << walkers << '\n';
 }
 
 int usage(const char* why)
@@ -171,7 +184,8 @@ int usage(const char* why)
   std::fprintf(stderr,
                "%s\nusage: hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack] [--seeds N]\n"
                "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
-               "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]\n",
+               "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only] [--walker-truth]\n"
+               "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n",
                why);
   return 2;
 }
@@ -260,6 +274,7 @@ int main(int argc, char** argv)
     else if (a == "--config") o.config_dir = value();
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--summary-only") o.summary_only = o.quiet = true;
+    else if (a == "--walker-truth") o.walker_truth = true;
     else if (a == "--controller") o.controller = value();
     else return usage(("unknown argument " + a).c_str());
   }
@@ -270,6 +285,7 @@ int main(int argc, char** argv)
     return usage("--controller must be vpf, vpf_no_priority or apf");
   if (o.mode == "stack" && o.controller != "vpf") return usage("--controller: the stack always runs the VPF");
   if (o.mode == "stack" && !o.trace.empty()) return usage("--trace works in process only");
+  if (o.mode == "stack" && o.walker_truth) return usage("--walker-truth works in process only");
 
   std::vector<std::string> files;
   for (const auto& s : o.scenarios)
@@ -282,6 +298,12 @@ int main(int argc, char** argv)
     params = hfr::pipeline::loadPipelineParams(o.config_dir);
     if (o.controller == "vpf_no_priority") params.vpf.human_priority = false;
     if (o.controller == "apf") params.controller = hfr::pipeline::ControllerKind::APF;
+    params.walker_truth = o.walker_truth;
+    if (o.walker_truth && !params.vpf.prediction.enabled)
+    {
+      std::fprintf(stderr, "--walker-truth needs vpf/prediction/enabled in %s/vpf.yaml\n", o.config_dir.c_str());
+      return 2;
+    }
     for (const auto& f : files) scenarios.push_back(hfr::sim::loadScenario(f, params.robot.radius_m));
   }
   catch (const hfr::config::ConfigError& e)
@@ -305,7 +327,7 @@ int main(int argc, char** argv)
       return 2;
     }
     *trace << "scenario,seed,t_s,x_m,y_m,yaw_rad,zones,moving,human_r_m,human_b_rad,obstacle_r_m,obstacle_b_rad,"
-              "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m,v_a,v_rep_human,v_rot_human,v_sum,escaping\n";
+              "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m,v_a,v_rep_human,v_rot_human,v_sum,escaping,dodging,walkers_xy_v\n";
   }
   if (!o.summary_only)
     std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",

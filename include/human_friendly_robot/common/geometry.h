@@ -60,6 +60,13 @@ struct Pose2
     return Vec2(c * v_local.x() - s * v_local.y(), s * v_local.x() + c * v_local.y());
   }
 
+  /// Rotates a direction given in the parent frame into this frame.
+  Vec2 rotateToLocal(const Vec2& v_parent) const
+  {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    return Vec2(c * v_parent.x() + s * v_parent.y(), -s * v_parent.x() + c * v_parent.y());
+  }
+
   bool isFinite() const { return std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(yaw_rad); }
 };
 

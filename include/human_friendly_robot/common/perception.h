@@ -37,6 +37,12 @@ struct ZoneReport
   /// HUMAN because the echo is where a person stopped (fusion's still-person
   /// memory), not because of this frame's evidence.
   bool still_person = false;
+  /// The echo lies on one straight line with its two neighbours' (fusion's
+  /// PirModelParams::planar_tolerance_m test): a wall, whatever the decision.
+  bool planar = false;
+  /// Where the echo is was seen free before (fusion's still-person memory,
+  /// TemporalParams::track_still_people): something that came there, not a wall.
+  bool arrived = false;
 };
 
 /// Range and bearing of the nearest thing of one kind, in base_link.

@@ -84,6 +84,9 @@ struct VpfOutput
   SpeedCap speed_cap;                ///< governor verdict (applied to v_m_s when forward)
   SpeedCap reverse_cap;              ///< the same for backing up (computed only when v_m_s < 0)
   bool escaping = false;             ///< an escape manoeuvre is running
+  bool dodging = false;              ///< the walker prediction replaced the command (PredictionParams)
+  /// Predicted clearance from walkers of the command before the governor [m]; +inf without walkers.
+  double predicted_clearance_m = std::numeric_limits<double>::infinity();
   StuckKind stuck = StuckKind::NONE; ///< failure detected in this step
 };
 
@@ -122,6 +125,16 @@ public:
   const RobotConfig& robot() const { return robot_; }
   /// The eq. 3-5 worst case computed for the configured robot.
   const HumanZoneModel& humanZoneModel() const { return human_zone_model_; }
+  /// The people followed for PredictionParams (empty when it is off).
+  const WalkerTracker& walkers() const { return walkers_; }
+  /// From now on the walkers are @p tracks (odom), given before each step,
+  /// instead of the tracker's: the simulator's truth, for measuring what
+  /// walker estimation could give (hfr_run --walker-truth). Every track counts as confident.
+  void overrideWalkers(std::vector<WalkerTrack> tracks)
+  {
+    walker_override_ = std::move(tracks);
+    has_walker_override_ = true;
+  }
 
 private:
   struct Detection
@@ -164,6 +177,9 @@ private:
   void shapeAttraction(const Perception& perception, Vec2& v_a) const;
   /// Removes V_sum's component toward every non-HUMAN echo inside the governor's slide band.
   void slideAlongObstacles(const Perception& perception, Vec2& v_sum) const;
+  /// Replaces the target command (@p v, @p omega) by one clear of the
+  /// predicted walkers (PredictionParams), within out.speed_cap.
+  void dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v, double& omega);
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;
@@ -193,6 +209,10 @@ private:
   /// window it began in, less min_progress_m [m].
   double escape_leave_d_goal_m_ = 0.0;
   BoundaryFollower follower_;
+  WalkerTracker walkers_;          ///< PredictionParams::enabled only
+  PredictionScene walker_scene_;               ///< this step's walkers and echoes in base_link (scratch)
+  std::vector<WalkerTrack> walker_override_;   ///< overrideWalkers()
+  bool has_walker_override_ = false;
 
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
   Perception no_humans_;           ///< perception with HUMAN turned into OBJECT (human_priority false)

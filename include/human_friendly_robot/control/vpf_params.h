@@ -9,6 +9,7 @@
 #include "human_friendly_robot/control/safety_governor.h"
 #include "human_friendly_robot/control/stuck_detector.h"
 #include "human_friendly_robot/control/vpf_terms.h"
+#include "human_friendly_robot/control/walker_prediction.h"
 
 #include <string>
 #include <vector>
@@ -86,6 +87,7 @@ struct VpfParams
   StuckParams stuck;            ///< stuck / oscillation detection and escape (beyond the paper)
   GnronParams gnron;            ///< repulsion scaled down near the goal (beyond the paper)
   CompactObjectParams compact_object;  ///< a wider berth from small things ahead (beyond the paper)
+  PredictionParams prediction;  ///< walkers' paths predicted, commands kept clear of them (beyond the paper)
   /// The paper's human priority. false is the benchmark baseline "VPF without
   /// human priority": every zone decided HUMAN is treated as OBJECT, so there
   /// is no human zone A0, no human terms (all repulsion uses the obstacle gain)

@@ -42,6 +42,10 @@ struct PipelineParams
   bridge::BridgeParams bridge;
   ControllerKind controller = ControllerKind::VPF;
   control::ApfParams apf;  ///< used when controller is APF
+  /// runInProcess() only: the VPF's walkers (vpf.prediction) are the
+  /// simulator's people instead of its tracker's estimates: an upper bound
+  /// for what walker estimation can give.
+  bool walker_truth = false;
 };
 
 class Pipeline
@@ -52,6 +56,9 @@ public:
 
   /// Goal in the odom frame [m] (odom starts at the robot's first pose).
   void setGoal(const Vec2& goal_odom_m) { goal_ = goal_odom_m; }
+
+  /// The VPF's walkers for the next frames (VpfController::overrideWalkers).
+  void overrideWalkers(std::vector<control::WalkerTrack> tracks) { controller_.overrideWalkers(std::move(tracks)); }
 
   /// Encoder feedback from the driver (odometry, fault flags).
   void onMotorState(const MotorState& state);
@@ -67,6 +74,8 @@ public:
   /// The fusion core (zone geometry and sensor footprints).
   const evidence::FusionCycle& fusionCycle() const { return fusion_; }
   const control::VpfOutput& control() const { return control_out_; }
+  /// The VPF controller (also built, but not stepped, when params.controller is APF).
+  const control::VpfController& vpf() const { return controller_; }
   const bridge::FrameCheck& lastCheck() const { return check_; }
   const bridge::Odometry& odometry() const { return odometry_; }
 

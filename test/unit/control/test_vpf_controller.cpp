@@ -855,3 +855,33 @@ TEST(VpfController, SlideBandTurnsVsumAlongWhatTheGovernorWouldStopAt)
   EXPECT_GT(vsum(0.1, hfr::ZoneClass::OBJECT, 0.3).dot(ahead_left), 0.1);
   EXPECT_TRUE(vsum(0.1, hfr::ZoneClass::HUMAN, 0.1).isApprox(vsum(-1.0, hfr::ZoneClass::HUMAN, 0.1)));
 }
+
+TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
+{
+  // Nothing in the zones: the VPF drives straight at 0.5 m/s. A walker 1.5 m
+  // ahead and 1.5 m to the right walks left at 1 m/s, into that path.
+  const Vec2 goal(6.0, 0.0);
+  const std::vector<WalkerTrack> walker{WalkerTrack{Vec2(1.5, -1.5), Vec2(0.0, 1.0), -INF, INF}};
+  auto command = [&](bool enabled) {
+    VpfParams params;
+    params.prediction.enabled = enabled;
+    VpfController c(params, robot());
+    c.overrideWalkers(walker);
+    return c.step(at(0.0, 0.0, 0.0, 0.0, 0.5, 0.0), goal, eightZones(0.0), 0.0);
+  };
+  const VpfOutput off = command(false), on = command(true);
+  EXPECT_FALSE(off.dodging);
+  EXPECT_TRUE(std::isinf(off.predicted_clearance_m));
+  EXPECT_TRUE(on.dodging);
+  EXPECT_GE(on.predicted_clearance_m, VpfParams{}.prediction.min_clearance_m);  // of the replacement
+  EXPECT_TRUE(on.v_m_s != off.v_m_s || on.omega_rad_s != off.omega_rad_s);
+}
+
+TEST(VpfController, PredictionParamsAreValidated)
+{
+  VpfParams params;
+  params.prediction.horizon_s = 0.0;
+  const std::vector<std::string> e = params.validate();
+  ASSERT_FALSE(e.empty());
+  EXPECT_EQ(e[0].rfind("prediction.horizon_s", 0), 0u) << e[0];
+}

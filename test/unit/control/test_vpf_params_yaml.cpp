@@ -33,6 +33,7 @@ vpf:
   stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3}
+  prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -56,6 +57,12 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.compact_object.margin_m, 0.3, EQ_TOL);
   EXPECT_EQ(p.compact_object.max_zones, 3);
   EXPECT_NEAR(p.compact_object.range_step_m, 0.6, EQ_TOL);  // default kept
+  EXPECT_TRUE(p.prediction.enabled);
+  EXPECT_NEAR(p.prediction.horizon_s, 2.5, EQ_TOL);
+  EXPECT_NEAR(p.prediction.min_clearance_m, 0.3, EQ_TOL);
+  EXPECT_NEAR(p.prediction.body_radius_m, 0.2, EQ_TOL);
+  EXPECT_EQ(p.prediction.turn_samples, 7);
+  EXPECT_NEAR(p.prediction.gate_m, 0.6, EQ_TOL);  // default kept
 }
 
 TEST(VpfParamsYaml, EmptyGivesDefaults)
@@ -73,6 +80,7 @@ vpf:
   field: {human_gain: 0.7, typo_key: 1}
   human_zone: {zone: {radius_m: 0.2}}
   governor: {enabled: yes}
+  prediction: {step_s: 5.0, sonar: 1}
 )");
   try
   {
@@ -82,7 +90,9 @@ vpf:
   catch (const config::ConfigError& e)
   {
     const std::string all = allErrors(e);
-    EXPECT_EQ(e.errors().size(), 4u) << all;
+    EXPECT_EQ(e.errors().size(), 6u) << all;
+    EXPECT_NE(all.find("vpf.prediction.sonar: unknown key"), std::string::npos) << all;
+    EXPECT_NE(all.find("prediction.step_s must be in (0, horizon_s]"), std::string::npos) << all;
     EXPECT_NE(all.find("vpf.yaml: vpf.goal_tolerance_m: expected a number"), std::string::npos) << all;
     EXPECT_NE(all.find("vpf.field.typo_key: unknown key"), std::string::npos) << all;
     EXPECT_NE(all.find("vpf.governor.enabled: expected true or false"), std::string::npos) << all;

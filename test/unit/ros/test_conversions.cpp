@@ -92,6 +92,8 @@ TEST(Conversions, PerceptionRoundTripThroughHumanZones)
   z.p_human = 0.8;
   z.decision = hfr::ZoneClass::HUMAN;
   z.still_person = true;
+  z.planar = true;
+  z.arrived = true;
   p.zones = {z, hfr::ZoneReport{}};
   p.nearest_human = {true, 1.1, 0.1};
   out.zones.resize(2);
@@ -110,6 +112,10 @@ TEST(Conversions, PerceptionRoundTripThroughHumanZones)
   EXPECT_EQ(back.zones[1].decision, hfr::ZoneClass::UNKNOWN);
   EXPECT_TRUE(back.zones[0].still_person);
   EXPECT_FALSE(back.zones[1].still_person);
+  EXPECT_TRUE(back.zones[0].planar);
+  EXPECT_TRUE(back.zones[0].arrived);
+  EXPECT_FALSE(back.zones[1].planar);
+  EXPECT_FALSE(back.zones[1].arrived);
   EXPECT_NEAR(back.zones[0].range_m, 1.1, FLOAT_TOLERANCE);
   EXPECT_NEAR(back.zones[0].p_human, 0.8, FLOAT_TOLERANCE);
   EXPECT_TRUE(std::isinf(back.zones[1].range_m));

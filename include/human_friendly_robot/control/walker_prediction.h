@@ -1,0 +1,164 @@
+/// @file walker_prediction.h
+/// Beyond the paper: where the people around the robot are walking, and a
+/// command that is still clear of them a moment from now.
+///
+/// The VPF reacts to where a person is, not where they are going: a robot
+/// that stops or backs away along a walker's path is caught by anyone
+/// faster than itself, and the scripted walkers of the benchmark do not step
+/// aside (scripts/contact_analysis: every contact is a person walking into a
+/// robot that is nearly stopped). WalkerTracker follows the HUMAN echoes in
+/// odom with an alpha-beta filter; chooseCommand() predicts the robot (its
+/// ramps included) and each walker (constant velocity) over a short horizon
+/// and, when the controller's command would come too close, takes the
+/// nearest command that keeps clear (the one that keeps most clearance when
+/// none does).
+#pragma once
+
+#include "human_friendly_robot/common/geometry.h"
+#include "human_friendly_robot/common/perception.h"
+#include "human_friendly_robot/common/robot_config.h"
+
+#include <string>
+#include <vector>
+
+namespace hfr::control {
+
+struct PredictionParams
+{
+  bool enabled = false;            ///< off: the controller's command as it is
+  // Tracking.
+  double merge_m = 0.5;            ///< HUMAN echoes this close together are one person (averaged) [m], > 0
+  double gate_m = 0.6;             ///< an echo this close to a track's prediction continues it [m], > 0
+  double alpha = 0.5;              ///< position gain of the alpha-beta filter, in (0, 1]
+  double beta = 0.1;               ///< velocity gain, in [0, 1]
+  double coast_s = 0.5;            ///< a track unseen this long is dropped [s], > 0
+  double min_track_age_s = 0.3;    ///< a younger track is predicted standing [s], >= 0
+  double max_speed_m_s = 2.0;      ///< velocity estimates are clamped to this [m/s], > 0
+  /// A person's body is taken as a disc this wide behind their nearest echo
+  /// [m], >= 0: its centre moves as they walk, the echo also as the robot
+  /// moves round them.
+  double body_radius_m = 0.25;
+  // Prediction and choice.
+  double min_walker_speed_m_s = 0.2;  ///< slower tracks are left to the VPF [m/s], >= 0
+  double horizon_s = 3.0;          ///< how far ahead [s], > 0
+  double step_s = 0.1;             ///< prediction step [s], in (0, horizon_s]
+  double min_clearance_m = 0.35;   ///< rim to a walker's body, over the horizon [m], >= 0
+  double min_static_clearance_m = 0.1;  ///< rim to any other echo, for a replacement command [m], >= 0
+  int speed_samples = 5;           ///< candidate speeds from 0 to the limit, >= 2
+  int turn_samples = 9;            ///< candidate yaw rates across the limits (odd keeps 0), >= 2
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+/// One person followed in odom.
+struct WalkerTrack
+{
+  Vec2 position_m = Vec2::Zero();    ///< their body's centre, filtered, in odom [m]
+  Vec2 velocity_m_s = Vec2::Zero();  ///< in odom [m/s]
+  double first_s = 0.0;              ///< first seen [s]
+  double last_s = 0.0;               ///< last updated by an echo [s]
+};
+
+class WalkerTracker
+{
+public:
+  /// @param sonars  an echo on one of their axes (fusion's placement) is
+  ///                taken as anywhere across that sonar's cone
+  WalkerTracker(const PredictionParams& params, const std::vector<SonarConfig>& sonars)
+    : params_(params), sonars_(sonars)
+  {
+  }
+
+  /// Forgets every track.
+  void reset() { tracks_.clear(); }
+
+  /// One frame: the echoes of @p perception's HUMAN zones (base_link, at
+  /// @p pose in odom) taken at @p now_s [s]. Time going backwards clears.
+  void update(const Pose2& pose, const Perception& perception, double now_s);
+
+  const std::vector<WalkerTrack>& tracks() const { return tracks_; }
+
+  /// A track old enough for its velocity to be believed.
+  bool confident(const WalkerTrack& t) const { return t.last_s - t.first_s >= params_.min_track_age_s; }
+
+private:
+  /// Where a person's nearest surface may be: the arc of radius radius_m
+  /// round centre_m across yaw_rad +- half_rad, in odom; a point when half_rad is 0.
+  struct Echo
+  {
+    Vec2 point_m;        ///< on the axis (fusion's placement)
+    Vec2 centre_m;
+    double radius_m = 0.0;
+    double yaw_rad = 0.0;
+    double half_rad = 0.0;
+    int count = 1;       ///< echoes merged into point_m
+  };
+  /// The point of @p e nearest to @p q.
+  static Vec2 nearestOn(const Echo& e, const Vec2& q);
+
+  PredictionParams params_;
+  std::vector<SonarConfig> sonars_;
+  std::vector<WalkerTrack> tracks_;
+  std::vector<Echo> echoes_;        ///< scratch: this frame's echoes, odom
+  std::vector<char> echo_used_;     ///< scratch
+  std::vector<char> track_done_;    ///< scratch
+  double last_s_ = 0.0;
+  bool has_last_ = false;
+};
+
+/// The robot's limits as the prediction needs them.
+struct MotionLimits
+{
+  double max_speed_m_s = 0.5;
+  double max_angular_speed_rad_s = 1.5;
+  double max_accel_m_s2 = 1.0;
+  double max_decel_m_s2 = 1.0;
+  double max_angular_accel_rad_s2 = 4.0;
+  double robot_radius_m = 0.2;
+};
+
+/// What chooseCommand() decided.
+struct DodgeChoice
+{
+  double v_m_s = 0.0;
+  double omega_rad_s = 0.0;
+  bool changed = false;            ///< the controller's command was replaced
+  double clearance_m = 0.0;        ///< predicted clearance from walkers of the command returned [m]; +inf without walkers
+};
+
+/// Predicted clearances over the horizon [m]; +inf when there is nothing of the kind.
+struct PredictedClearance
+{
+  double walkers_m;  ///< robot rim to a walker's body
+  double statics_m;  ///< robot rim to a static echo
+};
+
+/// What the prediction sees, in base_link: walkers' body centres [m] and
+/// velocities [m/s], and the echoes of everything else (static) [m].
+struct PredictionScene
+{
+  std::vector<Vec2> walker_positions;
+  std::vector<Vec2> walker_velocities;
+  std::vector<Vec2> statics;
+};
+
+/// Clearances over the horizon when the robot, now at rest in its own
+/// frame with velocity (@p v0_m_s, @p omega0_rad_s), ramps to and holds
+/// (@p v_m_s, @p omega_rad_s) and every walker keeps its velocity.
+PredictedClearance predictClearance(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
+                                    double omega0_rad_s, double v_m_s, double omega_rad_s,
+                                    const PredictionScene& scene);
+
+/// Keeps (@p v_m_s, @p omega_rad_s) when its predicted clearance from the
+/// walkers is at least min_clearance_m; else the candidate command nearest
+/// to it that keeps that from the walkers and min_static_clearance_m from
+/// the static echoes, or, when none does, the one that keeps most from the
+/// walkers among those clear of the static echoes (none: the command as it
+/// is, left to the governor). Candidates drive forward only, at most
+/// @p max_forward_m_s (the governor's cap: a dodge it would stop is no dodge).
+DodgeChoice chooseCommand(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
+                          double omega0_rad_s, double v_m_s, double omega_rad_s, double max_forward_m_s,
+                          const PredictionScene& scene);
+
+}  // namespace hfr::control

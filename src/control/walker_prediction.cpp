@@ -1,0 +1,214 @@
+#include "human_friendly_robot/control/walker_prediction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hfr::control {
+
+namespace {
+
+constexpr double INF = std::numeric_limits<double>::infinity();
+
+bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+
+// One acceleration-limited step of at most @p rate * dt from @p from toward @p to.
+double toward(double from, double to, double rate, double dt)
+{
+  const double step = rate * dt;
+  return from + std::min(std::max(to - from, -step), step);
+}
+
+}  // namespace
+
+std::vector<std::string> PredictionParams::validate() const
+{
+  std::vector<std::string> e;
+  if (!positiveFinite(merge_m)) e.push_back("merge_m must be > 0 m");
+  if (!positiveFinite(gate_m)) e.push_back("gate_m must be > 0 m");
+  if (!(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0)) e.push_back("alpha must be in (0, 1]");
+  if (!(std::isfinite(beta) && beta >= 0.0 && beta <= 1.0)) e.push_back("beta must be in [0, 1]");
+  if (!positiveFinite(coast_s)) e.push_back("coast_s must be > 0 s");
+  if (!(std::isfinite(min_track_age_s) && min_track_age_s >= 0.0)) e.push_back("min_track_age_s must be >= 0 s");
+  if (!positiveFinite(max_speed_m_s)) e.push_back("max_speed_m_s must be > 0 m/s");
+  if (!(std::isfinite(body_radius_m) && body_radius_m >= 0.0)) e.push_back("body_radius_m must be >= 0 m");
+  if (!(std::isfinite(min_walker_speed_m_s) && min_walker_speed_m_s >= 0.0))
+    e.push_back("min_walker_speed_m_s must be >= 0 m/s");
+  if (!positiveFinite(horizon_s) || horizon_s > 10.0) e.push_back("horizon_s must be in (0, 10] s");
+  if (!positiveFinite(step_s) || !(step_s <= horizon_s)) e.push_back("step_s must be in (0, horizon_s]");
+  if (!(std::isfinite(min_clearance_m) && min_clearance_m >= 0.0)) e.push_back("min_clearance_m must be >= 0 m");
+  if (!(std::isfinite(min_static_clearance_m) && min_static_clearance_m >= 0.0))
+    e.push_back("min_static_clearance_m must be >= 0 m");
+  if (speed_samples < 2 || speed_samples > 50) e.push_back("speed_samples must be in [2, 50]");
+  if (turn_samples < 2 || turn_samples > 50) e.push_back("turn_samples must be in [2, 50]");
+  return e;
+}
+
+Vec2 WalkerTracker::nearestOn(const Echo& e, const Vec2& q)
+{
+  if (!(e.half_rad > 0.0)) return e.point_m;
+  const Vec2 d = q - e.centre_m;
+  const double off = std::min(std::max(angleDiff(std::atan2(d.y(), d.x()), e.yaw_rad), -e.half_rad), e.half_rad);
+  return e.centre_m + e.radius_m * Vec2(std::cos(e.yaw_rad + off), std::sin(e.yaw_rad + off));
+}
+
+void WalkerTracker::update(const Pose2& pose, const Perception& perception, double now_s)
+{
+  if (!std::isfinite(now_s) || !pose.isFinite()) return;
+  if (has_last_ && now_s < last_s_) tracks_.clear();
+  const double dt = has_last_ ? std::max(0.0, now_s - last_s_) : 0.0;
+  has_last_ = true;
+  last_s_ = now_s;
+
+  // This frame's people: HUMAN echoes; neighbours (one body in two beams)
+  // are one point between them.
+  echoes_.clear();
+  for (const ZoneReport& z : perception.zones)
+  {
+    if (z.decision != ZoneClass::HUMAN || z.planar || !z.arrived || !(z.range_m < INF) || !std::isfinite(z.bearing_rad)) continue;
+    const Vec2 p_base = z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad));
+    Echo e;
+    // The body's centre is behind the echo, seen from the robot.
+    e.point_m = pose.toParent(p_base + params_.body_radius_m * p_base.normalized());
+    for (const SonarConfig& so : sonars_)
+    {
+      const Vec2 axis(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
+      const Vec2 rel = p_base - Vec2(so.x_m, so.y_m);
+      const double along = rel.dot(axis);
+      if (!(along > 0.0) || std::fabs(axis.x() * rel.y() - axis.y() * rel.x()) > 1e-6) continue;
+      e.centre_m = pose.toParent(Vec2(so.x_m, so.y_m));
+      e.radius_m = along + params_.body_radius_m;
+      e.yaw_rad = wrapAngle(so.yaw_rad + pose.yaw_rad);
+      e.half_rad = 0.5 * so.fov_rad;
+      break;
+    }
+    // Off every axis: fusion's held echo (TemporalParams::echo_hold_s), where
+    // the person was, not where they are: no measurement.
+    if (!sonars_.empty() && !(e.half_rad > 0.0)) continue;
+    bool merged = false;
+    for (Echo& m : echoes_)
+    {
+      if ((m.point_m - e.point_m).norm() > params_.merge_m) continue;
+      m.point_m = (m.count * m.point_m + e.point_m) / (m.count + 1);
+      ++m.count;
+      m.half_rad = 0.0;  // between the beams
+      merged = true;
+      break;
+    }
+    if (!merged) echoes_.push_back(e);
+  }
+
+  // Nearest pairs first: each echo continues at most one track.
+  echo_used_.assign(echoes_.size(), 0);
+  track_done_.assign(tracks_.size(), 0);
+  for (;;)
+  {
+    double best = params_.gate_m;
+    std::size_t bt = tracks_.size(), be = echoes_.size();
+    for (std::size_t t = 0; t < tracks_.size(); ++t)
+    {
+      if (track_done_[t]) continue;
+      const Vec2 predicted = tracks_[t].position_m + dt * tracks_[t].velocity_m_s;
+      for (std::size_t e = 0; e < echoes_.size(); ++e)
+      {
+        const double d = (nearestOn(echoes_[e], predicted) - predicted).norm();
+        if (!echo_used_[e] && d <= best)
+        {
+          best = d;
+          bt = t;
+          be = e;
+        }
+      }
+    }
+    if (bt == tracks_.size()) break;
+    WalkerTrack& tr = tracks_[bt];
+    const Vec2 predicted = tr.position_m + dt * tr.velocity_m_s;
+    const Vec2 residual = nearestOn(echoes_[be], predicted) - predicted;
+    tr.position_m = predicted + params_.alpha * residual;
+    if (dt > 0.0) tr.velocity_m_s += (params_.beta / dt) * residual;
+    const double speed = tr.velocity_m_s.norm();
+    if (speed > params_.max_speed_m_s) tr.velocity_m_s *= params_.max_speed_m_s / speed;
+    tr.last_s = now_s;
+    track_done_[bt] = 1;
+    echo_used_[be] = 1;
+  }
+
+  // Unseen tracks coast on their velocity until coast_s; new echoes start tracks.
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < tracks_.size(); ++t)
+  {
+    WalkerTrack tr = tracks_[t];
+    if (!track_done_[t]) tr.position_m += dt * tr.velocity_m_s;
+    if (now_s - tr.last_s <= params_.coast_s) tracks_[kept++] = tr;
+  }
+  tracks_.resize(kept);
+  for (std::size_t e = 0; e < echoes_.size(); ++e)
+    if (!echo_used_[e]) tracks_.push_back(WalkerTrack{echoes_[e].point_m, Vec2::Zero(), now_s, now_s});
+}
+
+PredictedClearance predictClearance(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
+                                    double omega0_rad_s, double v_m_s, double omega_rad_s,
+                                    const PredictionScene& scene)
+{
+  PredictedClearance c{INF, INF};
+  if (scene.walker_positions.empty() && scene.statics.empty()) return c;
+  double x = 0.0, y = 0.0, yaw = 0.0, v = v0_m_s, omega = omega0_rad_s;
+  const double dt = params.step_s;
+  const int steps = static_cast<int>(std::ceil(params.horizon_s / dt - 1e-9));
+  for (int k = 1; k <= steps; ++k)
+  {
+    v = toward(v, v_m_s, std::fabs(v_m_s) > std::fabs(v) ? limits.max_accel_m_s2 : limits.max_decel_m_s2, dt);
+    omega = toward(omega, omega_rad_s, limits.max_angular_accel_rad_s2, dt);
+    yaw += omega * dt;
+    x += v * std::cos(yaw) * dt;
+    y += v * std::sin(yaw) * dt;
+    const double t = k * dt;
+    for (std::size_t i = 0; i < scene.walker_positions.size(); ++i)
+    {
+      const Vec2 w = scene.walker_positions[i] + t * scene.walker_velocities[i];
+      c.walkers_m = std::min(c.walkers_m, std::hypot(w.x() - x, w.y() - y) - params.body_radius_m);
+    }
+    for (const Vec2& s : scene.statics) c.statics_m = std::min(c.statics_m, std::hypot(s.x() - x, s.y() - y));
+  }
+  c.walkers_m -= limits.robot_radius_m;
+  c.statics_m -= limits.robot_radius_m;
+  return c;
+}
+
+DodgeChoice chooseCommand(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
+                          double omega0_rad_s, double v_m_s, double omega_rad_s, double max_forward_m_s,
+                          const PredictionScene& scene)
+{
+  const PredictedClearance own = predictClearance(params, limits, v0_m_s, omega0_rad_s, v_m_s, omega_rad_s, scene);
+  DodgeChoice kept{v_m_s, omega_rad_s, false, own.walkers_m};
+  if (own.walkers_m >= params.min_clearance_m) return kept;
+  const double v_max = std::max(0.0, std::min(limits.max_speed_m_s, max_forward_m_s));
+  double best_cost = INF, best_clearance = -INF;
+  DodgeChoice nearest = kept, safest = kept;
+  for (int i = 0; i < params.speed_samples; ++i)
+    for (int j = 0; j < params.turn_samples; ++j)
+    {
+      const double v = v_max * i / (params.speed_samples - 1);
+      const double omega = limits.max_angular_speed_rad_s * (2.0 * j / (params.turn_samples - 1) - 1.0);
+      const PredictedClearance c = predictClearance(params, limits, v0_m_s, omega0_rad_s, v, omega, scene);
+      if (c.statics_m < params.min_static_clearance_m) continue;
+      if (c.walkers_m >= params.min_clearance_m)
+      {
+        const double cost = std::fabs(v - v_m_s) / std::max(limits.max_speed_m_s, 1e-9) +
+                            std::fabs(omega - omega_rad_s) / std::max(limits.max_angular_speed_rad_s, 1e-9);
+        if (cost < best_cost)
+        {
+          best_cost = cost;
+          nearest = DodgeChoice{v, omega, true, c.walkers_m};
+        }
+      }
+      else if (c.walkers_m > best_clearance && c.walkers_m > own.walkers_m)
+      {
+        best_clearance = c.walkers_m;
+        safest = DodgeChoice{v, omega, true, c.walkers_m};
+      }
+    }
+  return best_cost < INF ? nearest : safest;
+}
+
+}  // namespace hfr::control

@@ -1,0 +1,209 @@
+// Walker prediction: the tracker of HUMAN echoes and the choice of a command
+// that stays clear of where the walkers are going.
+#include "human_friendly_robot/control/walker_prediction.h"
+
+#include "control_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace hfr::control {
+namespace {
+
+using test::eightZones;
+using test::put;
+
+constexpr double BODY_M = 0.25;  // PredictionParams::body_radius_m's default
+
+/// The HUMAN echo of a person whose body centre is at @p centre (base_link):
+/// their nearest surface, seen from the robot's centre.
+void seePerson(Perception& p, const Vec2& centre, bool arrived = true)
+{
+  const Vec2 echo = centre - BODY_M * centre.normalized();
+  put(p, ZoneClass::HUMAN, echo.norm(), std::atan2(echo.y(), echo.x()));
+  for (ZoneReport& z : p.zones)
+    if (z.decision == ZoneClass::HUMAN) z.arrived = arrived;
+}
+
+MotionLimits limits()
+{
+  const RobotConfig& r = test::robot();
+  return MotionLimits{0.5, 1.5, 1.0, 1.0, 4.0, r.radius_m};
+}
+
+TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
+{
+  EXPECT_TRUE(PredictionParams{}.validate().empty());
+  PredictionParams p;
+  p.alpha = 0.0;
+  p.step_s = 4.0;  // longer than the horizon
+  p.speed_samples = 1;
+  p.body_radius_m = std::nan("");
+  const std::vector<std::string> e = p.validate();
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[0], "alpha must be in (0, 1]");
+  EXPECT_EQ(e[1], "body_radius_m must be >= 0 m");
+  EXPECT_EQ(e[2], "step_s must be in (0, horizon_s]");
+  EXPECT_EQ(e[3], "speed_samples must be in [2, 50]");
+}
+
+TEST(WalkerTracker, LearnsAWalkersVelocityFromPointEchoes)
+{
+  // No sonars: every echo is a point. A person walks across in front of a
+  // robot standing at the odom origin, 1.5 m ahead, at 0.6 m/s to the left.
+  WalkerTracker tracker(PredictionParams{}, {});
+  for (int k = 0; k <= 60; ++k)
+  {
+    const double t = k * test::DT_S;
+    Perception p = eightZones(t);
+    seePerson(p, Vec2(1.5, -0.9 + 0.6 * t));
+    tracker.update(Pose2{}, p, t);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const WalkerTrack& w = tracker.tracks()[0];
+  EXPECT_TRUE(tracker.confident(w));
+  // The centre, not the echo: 0.25 m behind it.
+  EXPECT_NEAR(w.position_m.x(), 1.5, 0.05);
+  EXPECT_NEAR(w.position_m.y(), -0.9 + 0.6 * 3.0, 0.05);
+  EXPECT_NEAR(w.velocity_m_s.x(), 0.0, 0.05);
+  EXPECT_NEAR(w.velocity_m_s.y(), 0.6, 0.05);
+}
+
+TEST(WalkerTracker, FollowsInOdomWhileTheRobotMoves)
+{
+  // A person standing at odom (3, 0) seen from a robot driving at 0.5 m/s
+  // toward them: a standing track, not a walker coming at the robot.
+  WalkerTracker tracker(PredictionParams{}, {});
+  for (int k = 0; k <= 40; ++k)
+  {
+    const double t = k * test::DT_S;
+    const Pose2 pose{0.5 * t, 0.0, 0.0};
+    Perception p = eightZones(t);
+    seePerson(p, pose.toLocal(Vec2(3.0, 0.0)));
+    tracker.update(pose, p, t);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_NEAR(tracker.tracks()[0].position_m.x(), 3.0, 1e-6);
+  EXPECT_LT(tracker.tracks()[0].velocity_m_s.norm(), 1e-6);
+}
+
+TEST(WalkerTracker, IgnoresWallsAndWhatWasNeverSeenFree)
+{
+  WalkerTracker tracker(PredictionParams{}, {});
+  Perception p = eightZones(0.0);
+  seePerson(p, Vec2(1.5, 0.0), /*arrived=*/false);  // fusion never saw that place free: a wall
+  tracker.update(Pose2{}, p, 0.0);
+  EXPECT_TRUE(tracker.tracks().empty());
+  p = eightZones(0.05);
+  seePerson(p, Vec2(1.5, 0.0));
+  p.zones[0].planar = true;  // on a line with its neighbours
+  tracker.update(Pose2{}, p, 0.05);
+  EXPECT_TRUE(tracker.tracks().empty());
+  p.zones[0].planar = false;
+  p.zones[0].decision = ZoneClass::OBJECT;
+  tracker.update(Pose2{}, p, 0.1);
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(WalkerTracker, AnEchoOnASonarAxisIsAnywhereAcrossItsCone)
+{
+  // alpha 1, beta 0: the track jumps to the measurement, keeps no velocity.
+  PredictionParams params;
+  params.alpha = 1.0;
+  params.beta = 0.0;
+  params.gate_m = 2.0;
+  const RobotConfig& robot = test::robot();
+  WalkerTracker tracker(params, robot.sonars);
+  // Sonar 1 (axis 45 deg) sees someone at 1.3 m from the robot's centre...
+  Perception p = eightZones(0.0);
+  put(p, ZoneClass::HUMAN, 1.3, PI / 4.0);
+  p.zones[1].arrived = true;
+  tracker.update(Pose2{}, p, 0.0);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_NEAR(std::atan2(tracker.tracks()[0].position_m.y(), tracker.tracks()[0].position_m.x()), PI / 4.0, 1e-9);
+  // ... then sonar 0 (axis 0, +-15 deg) at the same range: they are at its
+  // cone's edge nearest to where they were, not on its axis.
+  p = eightZones(0.05);
+  put(p, ZoneClass::HUMAN, 1.3, 0.0);
+  p.zones[0].arrived = true;
+  tracker.update(Pose2{}, p, 0.05);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const SonarConfig& s0 = robot.sonars[0];
+  const double edge = 0.5 * s0.fov_rad;
+  const Vec2 on_edge = Vec2(s0.x_m, s0.y_m) + (1.3 - s0.x_m + BODY_M) * Vec2(std::cos(edge), std::sin(edge));
+  EXPECT_NEAR((tracker.tracks()[0].position_m - on_edge).norm(), 0.0, 1e-9);
+}
+
+TEST(WalkerTracker, DropsUnseenTracksAndClearsWhenTimeGoesBack)
+{
+  WalkerTracker tracker(PredictionParams{}, {});
+  Perception p = eightZones(0.0);
+  seePerson(p, Vec2(1.5, 0.0));
+  tracker.update(Pose2{}, p, 1.0);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  tracker.update(Pose2{}, eightZones(1.4), 1.4);  // unseen for 0.4 s <= coast_s 0.5 s
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  tracker.update(Pose2{}, eightZones(1.6), 1.6);
+  EXPECT_TRUE(tracker.tracks().empty());
+  tracker.update(Pose2{}, p, 2.0);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  tracker.update(Pose2{}, eightZones(0.5), 0.5);  // a replay
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(PredictClearance, RampsTheRobotAndMovesTheWalkers)
+{
+  PredictionParams params;  // 3 s horizon in 0.1 s steps
+  PredictionScene scene;
+  scene.walker_positions = {Vec2(2.0, 0.0)};
+  scene.walker_velocities = {Vec2::Zero()};
+  // From rest to 0.5 m/s at 1 m/s^2: 0.1 * (0.1 + 0.2 + 0.3 + 0.4 + 26 * 0.5) = 1.4 m in 3 s.
+  PredictedClearance c = predictClearance(params, limits(), 0.0, 0.0, 0.5, 0.0, scene);
+  EXPECT_NEAR(c.walkers_m, 2.0 - 1.4 - 0.2 - BODY_M, 1e-9);
+  EXPECT_TRUE(std::isinf(c.statics_m));
+  // Standing, with the walker coming at 1 m/s: they walk into the robot.
+  scene.walker_velocities = {Vec2(-1.0, 0.0)};
+  c = predictClearance(params, limits(), 0.0, 0.0, 0.0, 0.0, scene);
+  EXPECT_NEAR(c.walkers_m, -0.2 - BODY_M, 1e-9);
+}
+
+TEST(ChooseCommand, KeepsAClearCommandAndReplacesOneIntoAWalkersPath)
+{
+  const PredictionParams params;
+  PredictionScene scene;
+  // Someone 1.5 m ahead and 1.5 m to the right, walking left at 1 m/s: they
+  // cross the robot's path when it gets there at 0.5 m/s.
+  scene.walker_positions = {Vec2(1.5, -1.5)};
+  scene.walker_velocities = {Vec2(0.0, 1.0)};
+  const DodgeChoice d = chooseCommand(params, limits(), 0.5, 0.0, 0.5, 0.0, 0.5, scene);
+  EXPECT_TRUE(d.changed);
+  EXPECT_GE(d.clearance_m, params.min_clearance_m);
+  EXPECT_LE(d.v_m_s, 0.5);
+  // Walking away from the robot's path instead: nothing to change.
+  scene.walker_velocities = {Vec2(0.0, -1.0)};
+  const DodgeChoice keep = chooseCommand(params, limits(), 0.5, 0.0, 0.5, 0.0, 0.5, scene);
+  EXPECT_FALSE(keep.changed);
+  EXPECT_EQ(keep.v_m_s, 0.5);
+  EXPECT_EQ(keep.omega_rad_s, 0.0);
+}
+
+TEST(ChooseCommand, StaysWithinTheCapAndClearOfStaticEchoes)
+{
+  const PredictionParams params;
+  PredictionScene scene;
+  scene.walker_positions = {Vec2(1.5, -1.5)};
+  scene.walker_velocities = {Vec2(0.0, 1.0)};
+  const DodgeChoice capped = chooseCommand(params, limits(), 0.5, 0.0, 0.5, 0.0, 0.2, scene);
+  EXPECT_LE(capped.v_m_s, 0.2 + 1e-12);
+  // Walls all round but behind the robot's start: no candidate is clear of
+  // them, so the command stays as it was (the governor deals with walls).
+  for (int k = 0; k < 16; ++k)
+    scene.statics.push_back(0.3 * Vec2(std::cos(k * PI / 8.0), std::sin(k * PI / 8.0)));
+  const DodgeChoice boxed = chooseCommand(params, limits(), 0.0, 0.0, 0.5, 0.0, 0.5, scene);
+  EXPECT_FALSE(boxed.changed);
+  EXPECT_EQ(boxed.v_m_s, 0.5);
+}
+
+}  // namespace
+}  // namespace hfr::control
