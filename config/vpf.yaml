@@ -110,10 +110,11 @@ vpf:
     # Opt-in (control::PredictionParams): track the HUMAN echoes in odom and,
     # when the command would come within 0.35 m of where a walker will be in
     # the next 3 s, take the nearest command that does not. Off: with the
-    # tracker's estimates, suites 2024 / 99 measured human contacts 12 (8
-    # runs) / 19 (9) -> 21 (13) / 26 (18) and crossing 0 of 20 seeds. With
-    # the simulator's people instead (hfr_run --walker-truth) 1 (1) / 2 (2),
-    # time within 0.45 m 2.70 / 3.24 % -> 1.69 / 1.84 %: the choice works,
-    # the estimates from sonars 45 deg apart do not (median error across the
-    # line of sight 0.37 m/s). See docs/benchmark.md, "Eighth round".
+    # tracker's estimates suites 2024 / 99 measured success 0.988 / 0.988,
+    # human contacts 14 (7 runs) / 17 (13) against 12 (8) / 19 (9) off,
+    # time within 0.45 m 2.61 / 2.75 % against 2.70 / 3.24 %, crossing 19
+    # and the paper's scenario 15 of 20 seeds against 20 and 16: about even.
+    # With the simulator's people instead (hfr_run --walker-truth) 1 (1) /
+    # 2 (2), 1.69 / 1.84 %: the choice works, the estimates from sonars
+    # 45 deg apart are not yet good enough (docs/benchmark.md, "Eighth round").
     enabled: false

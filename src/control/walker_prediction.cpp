@@ -31,6 +31,8 @@ std::vector<std::string> PredictionParams::validate() const
   if (!positiveFinite(coast_s)) e.push_back("coast_s must be > 0 s");
   if (!(std::isfinite(min_track_age_s) && min_track_age_s >= 0.0)) e.push_back("min_track_age_s must be >= 0 s");
   if (!positiveFinite(max_speed_m_s)) e.push_back("max_speed_m_s must be > 0 m/s");
+  if (!(std::isfinite(fit_window_s) && fit_window_s >= 0.0 && fit_window_s <= 10.0))
+    e.push_back("fit_window_s must be in [0, 10] s");
   if (!(std::isfinite(body_radius_m) && body_radius_m >= 0.0)) e.push_back("body_radius_m must be >= 0 m");
   if (!(std::isfinite(min_walker_speed_m_s) && min_walker_speed_m_s >= 0.0))
     e.push_back("min_walker_speed_m_s must be >= 0 m/s");
@@ -52,10 +54,27 @@ Vec2 WalkerTracker::nearestOn(const Echo& e, const Vec2& q)
   return e.centre_m + e.radius_m * Vec2(std::cos(e.yaw_rad + off), std::sin(e.yaw_rad + off));
 }
 
+double WalkerTracker::arcGap(const std::vector<std::pair<double, Echo>>& history, const Echo& e, const Vec2& shift_m)
+{
+  // Where in its last cone the person was is unknown: from anywhere there,
+  // an echo in the neighbouring cone is the same person crossing over.
+  constexpr int SAMPLES = 7;
+  if (history.empty() || !(history.back().second.half_rad > 0.0)) return INF;
+  const Echo& last = history.back().second;
+  double best = INF;
+  for (int k = 0; k < SAMPLES; ++k)
+  {
+    const double a = last.yaw_rad + last.half_rad * (2.0 * k / (SAMPLES - 1) - 1.0);
+    const Vec2 q = last.centre_m + last.radius_m * Vec2(std::cos(a), std::sin(a)) + shift_m;
+    best = std::min(best, (nearestOn(e, q) - q).norm());
+  }
+  return best;
+}
+
 void WalkerTracker::update(const Pose2& pose, const Perception& perception, double now_s)
 {
   if (!std::isfinite(now_s) || !pose.isFinite()) return;
-  if (has_last_ && now_s < last_s_) tracks_.clear();
+  if (has_last_ && now_s < last_s_) reset();
   const double dt = has_last_ ? std::max(0.0, now_s - last_s_) : 0.0;
   has_last_ = true;
   last_s_ = now_s;
@@ -79,7 +98,8 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
       e.centre_m = pose.toParent(Vec2(so.x_m, so.y_m));
       e.radius_m = along + params_.body_radius_m;
       e.yaw_rad = wrapAngle(so.yaw_rad + pose.yaw_rad);
-      e.half_rad = 0.5 * so.fov_rad;
+      // The body's centre may lie beyond the cone's edge by its own angular radius.
+      e.half_rad = 0.5 * so.fov_rad + std::asin(std::min(1.0, params_.body_radius_m / e.radius_m));
       break;
     }
     // Off every axis: fusion's held echo (TemporalParams::echo_hold_s), where
@@ -111,7 +131,8 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
       const Vec2 predicted = tracks_[t].position_m + dt * tracks_[t].velocity_m_s;
       for (std::size_t e = 0; e < echoes_.size(); ++e)
       {
-        const double d = (nearestOn(echoes_[e], predicted) - predicted).norm();
+        const double d = std::min((nearestOn(echoes_[e], predicted) - predicted).norm(),
+                                  arcGap(history_[t], echoes_[e], dt * tracks_[t].velocity_m_s));
         if (!echo_used_[e] && d <= best)
         {
           best = d;
@@ -131,6 +152,12 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
     tr.last_s = now_s;
     track_done_[bt] = 1;
     echo_used_[be] = 1;
+    std::vector<std::pair<double, Echo>>& h = history_[bt];
+    h.emplace_back(now_s, echoes_[be]);
+    h.erase(h.begin(), std::find_if(h.begin(), h.end() - 1, [&](const std::pair<double, Echo>& m) {
+              return now_s - m.first <= params_.fit_window_s;
+            }));
+    if (params_.fit_window_s > 0.0) refit(tr, h, now_s);
   }
 
   // Unseen tracks coast on their velocity until coast_s; new echoes start tracks.
@@ -139,11 +166,52 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
   {
     WalkerTrack tr = tracks_[t];
     if (!track_done_[t]) tr.position_m += dt * tr.velocity_m_s;
-    if (now_s - tr.last_s <= params_.coast_s) tracks_[kept++] = tr;
+    if (now_s - tr.last_s > params_.coast_s) continue;
+    tracks_[kept] = tr;
+    if (kept != t) history_[kept] = std::move(history_[t]);  // a self-move would empty it
+    ++kept;
   }
   tracks_.resize(kept);
+  history_.resize(kept);
   for (std::size_t e = 0; e < echoes_.size(); ++e)
-    if (!echo_used_[e]) tracks_.push_back(WalkerTrack{echoes_[e].point_m, Vec2::Zero(), now_s, now_s});
+    if (!echo_used_[e])
+    {
+      tracks_.push_back(WalkerTrack{echoes_[e].point_m, Vec2::Zero(), now_s, now_s});
+      history_.emplace_back(1, std::make_pair(now_s, echoes_[e]));
+    }
+}
+
+void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history,
+                          double now_s) const
+{
+  constexpr int ROUNDS = 3;
+  constexpr std::size_t MIN_ECHOES = 5;
+  if (history.size() < MIN_ECHOES || now_s - history.front().first < 0.5 * params_.fit_window_s) return;
+  Vec2 p = track.position_m, v = track.velocity_m_s;
+  for (int round = 0; round < ROUNDS; ++round)
+  {
+    // Least squares of p + v tau through the arc points nearest to the last fit.
+    double st = 0.0, stt = 0.0;
+    Vec2 sz = Vec2::Zero(), stz = Vec2::Zero();
+    for (const auto& [stamp_s, echo] : history)
+    {
+      const double tau = stamp_s - now_s;
+      const Vec2 z = nearestOn(echo, p + tau * v);
+      st += tau;
+      stt += tau * tau;
+      sz += z;
+      stz += tau * z;
+    }
+    const double n = static_cast<double>(history.size());
+    const double var = stt - st * st / n;
+    if (!(var > 1e-9)) return;
+    v = (stz - st * sz / n) / var;
+    p = (sz - st * v) / n;
+  }
+  const double speed = v.norm();
+  if (speed > params_.max_speed_m_s) v *= params_.max_speed_m_s / speed;
+  track.position_m = p;
+  track.velocity_m_s = v;
 }
 
 PredictedClearance predictClearance(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,

@@ -113,6 +113,7 @@ TEST(WalkerTracker, AnEchoOnASonarAxisIsAnywhereAcrossItsCone)
   params.alpha = 1.0;
   params.beta = 0.0;
   params.gate_m = 2.0;
+  params.fit_window_s = 0.0;
   const RobotConfig& robot = test::robot();
   WalkerTracker tracker(params, robot.sonars);
   // Sonar 1 (axis 45 deg) sees someone at 1.3 m from the robot's centre...
@@ -130,9 +131,51 @@ TEST(WalkerTracker, AnEchoOnASonarAxisIsAnywhereAcrossItsCone)
   tracker.update(Pose2{}, p, 0.05);
   ASSERT_EQ(tracker.tracks().size(), 1u);
   const SonarConfig& s0 = robot.sonars[0];
-  const double edge = 0.5 * s0.fov_rad;
-  const Vec2 on_edge = Vec2(s0.x_m, s0.y_m) + (1.3 - s0.x_m + BODY_M) * Vec2(std::cos(edge), std::sin(edge));
+  const double range = 1.3 - s0.x_m + BODY_M;  // from the sonar to the body's centre
+  const double edge = 0.5 * s0.fov_rad + std::asin(BODY_M / range);  // the centre may be beyond the edge
+  const Vec2 on_edge = Vec2(s0.x_m, s0.y_m) + range * Vec2(std::cos(edge), std::sin(edge));
   EXPECT_NEAR((tracker.tracks()[0].position_m - on_edge).norm(), 0.0, 1e-9);
+}
+
+/// What fusion reports of a person with body centre @p centre (base_link)
+/// for the reference robot: each sonar whose cone the body reaches gives the
+/// nearest surface's range, placed on its axis, in the zone of that bearing.
+Perception sonarView(const Vec2& centre, double stamp_s)
+{
+  Perception p = eightZones(stamp_s);
+  for (const SonarConfig& s : test::robot().sonars)
+  {
+    const Vec2 rel = centre - Vec2(s.x_m, s.y_m);
+    const double off = std::fabs(angleDiff(std::atan2(rel.y(), rel.x()), s.yaw_rad));
+    if (off > 0.5 * s.fov_rad + std::asin(std::min(1.0, BODY_M / rel.norm()))) continue;
+    put(p, ZoneClass::HUMAN, rel.norm() - BODY_M + std::hypot(s.x_m, s.y_m), s.yaw_rad);
+  }
+  for (ZoneReport& z : p.zones) z.arrived = z.decision == ZoneClass::HUMAN;
+  return p;
+}
+
+TEST(WalkerTracker, AWindowFitFindsTheVelocityAcrossTheLineOfSight)
+{
+  // A person walks across in front of the robot, 1.5 m ahead, at 0.6 m/s:
+  // the echo stays on one sonar's axis, then jumps to the next one's. The
+  // jumps are the same person (the track continues) and tell the velocity.
+  auto track = [](double fit_window_s) {
+    PredictionParams params;
+    params.fit_window_s = fit_window_s;
+    WalkerTracker tracker(params, test::robot().sonars);
+    for (int k = 0; k <= 80; ++k)
+    {
+      const double t = k * test::DT_S;
+      tracker.update(Pose2{}, sonarView(Vec2(1.5, -1.2 + 0.6 * t), t), t);
+    }
+    EXPECT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_EQ(tracker.tracks().empty() ? -1.0 : tracker.tracks()[0].first_s, 0.0);
+    return tracker.tracks().empty() ? Vec2(INFINITY, INFINITY) : tracker.tracks()[0].velocity_m_s;
+  };
+  const Vec2 filtered = track(0.0), fitted = track(3.0);
+  const Vec2 truth(0.0, 0.6);
+  EXPECT_LT((fitted - truth).norm(), 0.15) << fitted.transpose();
+  EXPECT_LT((fitted - truth).norm(), (filtered - truth).norm()) << filtered.transpose();
 }
 
 TEST(WalkerTracker, DropsUnseenTracksAndClearsWhenTimeGoesBack)
