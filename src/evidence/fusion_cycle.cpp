@@ -123,14 +123,14 @@ std::vector<std::string> FrameDiagnostics::describe() const
 FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   : params_(std::move(params)), robot_(std::move(robot)), motion_(params_.motion, robot_.sonars)
 {
-  const std::vector<std::string> p = problems(params_, robot_);
+  // The footprints are most of the construction's cost: built once, for the check and for use.
+  const std::vector<std::string> p = problems(params_, robot_, zone_sensors_);
   if (!p.empty())
   {
     std::string what = "invalid fusion configuration:";
     for (const std::string& s : p) what += "\n  " + s;
     throw std::invalid_argument(what);
   }
-  zone_sensors_ = buildSensors(params_, robot_);
   memory_.resize(params_.zones.size());
   readings_.resize(robot_.sonars.size());
   pir_ok_.resize(robot_.pirs.size());
@@ -175,10 +175,17 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
 
 std::vector<std::string> FusionCycle::problems(const FusionParams& params, const RobotConfig& robot)
 {
+  std::vector<ZoneSensors> sensors;
+  return problems(params, robot, sensors);
+}
+
+std::vector<std::string> FusionCycle::problems(const FusionParams& params, const RobotConfig& robot,
+                                               std::vector<ZoneSensors>& sensors)
+{
   std::vector<std::string> e = params.validate();
   for (const std::string& s : robot.validate()) e.push_back("robot: " + s);
   if (!e.empty()) return e;  // footprints of invalid geometry would be meaningless
-  const std::vector<ZoneSensors> sensors = buildSensors(params, robot);
+  sensors = buildSensors(params, robot);
   for (std::size_t z = 0; z < sensors.size(); ++z)
   {
     // A zone without a sonar could never be free or occupied, one without a

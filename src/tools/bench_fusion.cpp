@@ -190,9 +190,11 @@ int main(int argc, char** argv)
 
   const Stats d = summarise(combine_ns);
   std::printf("bench_fusion: %d samples\n", samples);
-  std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s), random frames: median %.0f ns, p99 %.0f ns  [target median <= %.0f ns: %s]\n",
+  std::printf("full 8-zone cycle (8 sonars, 4 PIRs, %s), random frames: median %.0f ns, p99 %.0f ns"
+              "  [target median <= %.0f ns: %s]\n",
               hfr::evidence::toString(params.temporal.mode), c.median_ns, c.p99_ns, TARGET_CYCLE_NS, verdict(c));
-  std::printf("as %s/fusion.yaml configures it, random frames (moving odometry): median %.0f ns, p99 %.0f ns  [target: %s]\n",
+  std::printf("as %s/fusion.yaml configures it, random frames (moving odometry): median %.0f ns, p99 %.0f ns"
+              "  [target: %s]\n",
               config_dir.c_str(), ct.median_ns, ct.p99_ns, verdict(ct));
   std::printf("as configured, the %zu frames of %s: median %.0f ns, p99 %.0f ns  [target: %s]\n", recorded.size(),
               scenario_file.c_str(), cr.median_ns, cr.p99_ns, verdict(cr));

@@ -142,7 +142,8 @@ struct DodgeChoice
   double v_m_s = 0.0;
   double omega_rad_s = 0.0;
   bool changed = false;            ///< the controller's command was replaced
-  double clearance_m = 0.0;        ///< predicted clearance from walkers of the command returned [m]; +inf without walkers
+  /// Predicted clearance from the walkers of the command returned [m]; +inf without walkers.
+  double clearance_m = 0.0;
 };
 
 /// Predicted clearances over the horizon [m]; +inf when there is nothing of the kind.

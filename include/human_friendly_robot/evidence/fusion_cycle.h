@@ -134,6 +134,11 @@ public:
   const ZoneSensors& zoneSensors(std::size_t zone) const { return zone_sensors_[zone]; }
 
 private:
+  /// problems(), keeping the footprints it builds in @p sensors (empty when
+  /// the params or the robot are invalid).
+  static std::vector<std::string> problems(const FusionParams& params, const RobotConfig& robot,
+                                           std::vector<ZoneSensors>& sensors);
+
   /// What a zone carries from frame to frame (DISCOUNTED_MEMORY mode).
   struct ZoneMemory
   {
