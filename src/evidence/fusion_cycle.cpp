@@ -34,11 +34,14 @@ constexpr double NEW_ECHO_MAX_STEP_M = 0.2;
 std::vector<ZoneSensors> buildSensors(const FusionParams& params, const RobotConfig& robot)
 {
   std::vector<ZoneSensors> out(params.zones.size());
+  std::vector<std::vector<SonarFootprint>> sonar_zone(robot.sonars.size());  // [sonar][zone]
+  for (std::size_t i = 0; i < robot.sonars.size(); ++i)
+    sonar_zone[i] = sonarFootprints(robot.sonars[i], static_cast<int>(i), params.zones);
   for (std::size_t z = 0; z < params.zones.size(); ++z)
   {
     for (std::size_t i = 0; i < robot.sonars.size(); ++i)
     {
-      const SonarFootprint f = sonarFootprint(robot.sonars[i], static_cast<int>(i), params.zones[z]);
+      const SonarFootprint& f = sonar_zone[i][z];
       if (f.coverage > 0.0) out[z].sonars.push_back(f);
     }
     for (std::size_t j = 0; j < robot.pirs.size(); ++j)

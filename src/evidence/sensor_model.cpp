@@ -82,14 +82,23 @@ Vec2 echoPoint(const SonarConfig& sonar, double range_m)
 
 SonarFootprint sonarFootprint(const SonarConfig& sonar, int sonar_index, const ZoneGeometry& zone)
 {
-  SonarFootprint f;
-  f.sonar = sonar_index;
+  return sonarFootprints(sonar, sonar_index, {zone}).front();
+}
+
+std::vector<SonarFootprint> sonarFootprints(const SonarConfig& sonar, int sonar_index,
+                                            const std::vector<ZoneGeometry>& zones)
+{
+  struct Sample
+  {
+    double d_m;        ///< from the sonar
+    double range_m;    ///< from the base_link origin (what ZoneGeometry::contains() measures)
+    double bearing_rad;
+  };
   const double d_theta = sonar.fov_rad / CONE_RAYS;
   const int steps = std::max(1, static_cast<int>(std::ceil((sonar.max_range_m - sonar.min_range_m) / CONE_STEP_M)));
   const double d_r = (sonar.max_range_m - sonar.min_range_m) / steps;
-  double near = std::numeric_limits<double>::infinity();
-  double far = 0.0;
-  double swept_m2 = 0.0;
+  std::vector<Sample> samples;
+  samples.reserve(static_cast<std::size_t>(CONE_RAYS * steps));
   for (int k = 0; k < CONE_RAYS; ++k)
   {
     const double theta = sonar.yaw_rad - 0.5 * sonar.fov_rad + (k + 0.5) * d_theta;
@@ -98,19 +107,37 @@ SonarFootprint sonarFootprint(const SonarConfig& sonar, int sonar_index, const Z
     {
       const double d = sonar.min_range_m + (s + 0.5) * d_r;  // midpoint sample
       const Vec2 p(sonar.x_m + d * dir.x(), sonar.y_m + d * dir.y());
-      if (!zone.contains(p)) continue;
-      near = std::min(near, d - 0.5 * d_r);
-      far = std::max(far, d + 0.5 * d_r);
-      swept_m2 += d * d_theta * d_r;  // polar area element around the sonar
+      samples.push_back({d, p.norm(), std::atan2(p.y(), p.x())});
     }
   }
-  if (swept_m2 > 0.0)
+  std::vector<SonarFootprint> out;
+  out.reserve(zones.size());
+  for (const ZoneGeometry& zone : zones)
   {
-    f.near_m = near;
-    f.far_m = far;
-    f.coverage = clampUnit(swept_m2 / zone.areaM2());
+    SonarFootprint f;
+    f.sonar = sonar_index;
+    double near = std::numeric_limits<double>::infinity();
+    double far = 0.0;
+    double swept_m2 = 0.0;
+    for (const Sample& smp : samples)
+    {
+      // ZoneGeometry::contains() on the sample's point.
+      if (!(smp.range_m >= zone.range_min_m && smp.range_m <= zone.range_max_m) ||
+          !zone.containsBearing(smp.bearing_rad))
+        continue;
+      near = std::min(near, smp.d_m - 0.5 * d_r);
+      far = std::max(far, smp.d_m + 0.5 * d_r);
+      swept_m2 += smp.d_m * d_theta * d_r;  // polar area element around the sonar
+    }
+    if (swept_m2 > 0.0)
+    {
+      f.near_m = near;
+      f.far_m = far;
+      f.coverage = clampUnit(swept_m2 / zone.areaM2());
+    }
+    out.push_back(f);
   }
-  return f;
+  return out;
 }
 
 bool echoInFootprint(const SonarReading& reading, const SonarFootprint& footprint, const SonarModelParams& params)

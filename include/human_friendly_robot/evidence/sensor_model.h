@@ -139,6 +139,11 @@ struct SonarFootprint
 /// gives coverage 0 (and near_m = far_m = 0).
 SonarFootprint sonarFootprint(const SonarConfig& sonar, int sonar_index, const ZoneGeometry& zone);
 
+/// sonarFootprint() on each of @p zones, the cone sampled once for all
+/// (the samples' range and bearing are most of the cost).
+std::vector<SonarFootprint> sonarFootprints(const SonarConfig& sonar, int sonar_index,
+                                            const std::vector<ZoneGeometry>& zones);
+
 /// Sonar evidence about one zone, already discounted by params.reliability:
 /// - FAULT: vacuous (callers also mark the sonar untrusted);
 /// - ECHO with range_m in [near_m - tol, far_m + tol]: m({human, object}) = occupied_mass;

@@ -126,6 +126,27 @@ TEST(Unit, SonarFootprintMatchesHandGeometry)
   EXPECT_NEAR(ring.coverage, 30.0 / 45.0, SAMPLED);
 }
 
+// One sampling of the cone for many zones gives each zone what sampling for
+// it alone gives, to the bit.
+TEST(Unit, SonarFootprintsOfManyZonesEqualOneByOne)
+{
+  const RobotConfig robot = RobotConfig::reference();
+  const std::vector<ZoneGeometry> zones = referenceZones();
+  for (std::size_t i = 0; i < robot.sonars.size(); ++i)
+  {
+    const std::vector<SonarFootprint> all = sonarFootprints(robot.sonars[i], static_cast<int>(i), zones);
+    ASSERT_EQ(all.size(), zones.size());
+    for (std::size_t z = 0; z < zones.size(); ++z)
+    {
+      const SonarFootprint one = sonarFootprint(robot.sonars[i], static_cast<int>(i), zones[z]);
+      EXPECT_EQ(all[z].sonar, static_cast<int>(i));
+      EXPECT_EQ(all[z].coverage, one.coverage) << "sonar " << i << " zone " << z;
+      EXPECT_EQ(all[z].near_m, one.near_m);
+      EXPECT_EQ(all[z].far_m, one.far_m);
+    }
+  }
+}
+
 // Reference robot: sonar i sits on the rim at i * 45 deg and its whole cone
 // lies in zone i. Cone area 0.5 * (pi/6) * (3^2 - 0.05^2) = 2.3555 m^2 over the
 // zone's 0.5 * (pi/4) * (3.2^2 - 0.2^2) = 4.0055 m^2 gives coverage 0.588.
