@@ -121,10 +121,7 @@ std::vector<SonarFootprint> sonarFootprints(const SonarConfig& sonar, int sonar_
     double swept_m2 = 0.0;
     for (const Sample& smp : samples)
     {
-      // ZoneGeometry::contains() on the sample's point.
-      if (!(smp.range_m >= zone.range_min_m && smp.range_m <= zone.range_max_m) ||
-          !zone.containsBearing(smp.bearing_rad))
-        continue;
+      if (!zone.contains(smp.range_m, smp.bearing_rad)) continue;
       near = std::min(near, smp.d_m - 0.5 * d_r);
       far = std::max(far, smp.d_m + 0.5 * d_r);
       swept_m2 += smp.d_m * d_theta * d_r;  // polar area element around the sonar

@@ -21,8 +21,13 @@ bool ZoneGeometry::containsBearing(double bearing_rad) const
 bool ZoneGeometry::contains(const Vec2& p_m) const
 {
   const double r = p_m.norm();
-  if (!(r >= range_min_m && r <= range_max_m)) return false;
+  if (!(r >= range_min_m && r <= range_max_m)) return false;  // no atan2 for points out of range
   return containsBearing(std::atan2(p_m.y(), p_m.x()));
+}
+
+bool ZoneGeometry::contains(double range_m, double bearing_rad) const
+{
+  return range_m >= range_min_m && range_m <= range_max_m && containsBearing(bearing_rad);
 }
 
 double ZoneGeometry::areaM2() const

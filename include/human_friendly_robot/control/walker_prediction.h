@@ -6,12 +6,18 @@
 /// that stops or backs away along a walker's path is caught by anyone
 /// faster than itself, and the scripted walkers of the benchmark do not step
 /// aside (scripts/contact_analysis: every contact is a person walking into a
-/// robot that is nearly stopped). WalkerTracker follows the HUMAN echoes in
-/// odom with an alpha-beta filter; chooseCommand() predicts the robot (its
-/// ramps included) and each walker (constant velocity) over a short horizon
-/// and, when the controller's command would come too close, takes the
-/// nearest command that keeps clear (the one that keeps most clearance when
-/// none does).
+/// robot that is nearly stopped). WalkerTracker follows the HUMAN echoes
+/// that fusion saw arrive (not walls) in odom, as body centres. An echo says
+/// only that the body is at its range somewhere across the sonar's cone
+/// (fusion puts it on the axis), so a track is updated with the point of
+/// that arc nearest to its prediction, an echo in the neighbouring cone
+/// continues the same track, and each frame the track is refitted to its
+/// last few seconds of arcs as a walk at constant velocity: the cone changes
+/// tell the velocity across the line of sight. chooseCommand() predicts the
+/// robot (its ramps included) and each walker (constant velocity) over a
+/// short horizon and, when the controller's command would come too close,
+/// takes the nearest command that keeps clear (the one that keeps most
+/// clearance when none does).
 #pragma once
 
 #include "human_friendly_robot/common/geometry.h"
@@ -93,11 +99,12 @@ public:
   bool confident(const WalkerTrack& t) const { return t.last_s - t.first_s >= params_.min_track_age_s; }
 
 private:
-  /// Where a person's nearest surface may be: the arc of radius radius_m
-  /// round centre_m across yaw_rad +- half_rad, in odom; a point when half_rad is 0.
+  /// Where a person's body centre may be, in odom: the arc of radius
+  /// radius_m round the sonar at centre_m across yaw_rad +- half_rad; the
+  /// point point_m when half_rad is 0.
   struct Echo
   {
-    Vec2 point_m;        ///< on the axis (fusion's placement)
+    Vec2 point_m;        ///< behind the echo on the sonar's axis (fusion's placement)
     Vec2 centre_m;
     double radius_m = 0.0;
     double yaw_rad = 0.0;
@@ -106,15 +113,14 @@ private:
   };
   /// The point of @p e nearest to @p q.
   static Vec2 nearestOn(const Echo& e, const Vec2& q);
-
-  PredictionParams params_;
-  std::vector<SonarConfig> sonars_;
   /// Smallest distance from the arc of the last of @p history, moved by
   /// @p shift_m, to @p e; +inf when that echo was a point.
   static double arcGap(const std::vector<std::pair<double, Echo>>& history, const Echo& e, const Vec2& shift_m);
   /// Refits @p track to @p history (fit_window_s).
   void refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history, double now_s) const;
 
+  PredictionParams params_;
+  std::vector<SonarConfig> sonars_;
   std::vector<WalkerTrack> tracks_;
   /// Per track: (stamp [s], echo) of the last fit_window_s, at least the last one, oldest first.
   std::vector<std::vector<std::pair<double, Echo>>> history_;

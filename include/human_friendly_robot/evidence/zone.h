@@ -45,6 +45,8 @@ struct ZoneGeometry
 
   /// True when the point @p p_m (base_link) lies in the zone, bounds included.
   bool contains(const Vec2& p_m) const;
+  /// contains() of the point at @p range_m [m] and @p bearing_rad [rad] from the base_link origin.
+  bool contains(double range_m, double bearing_rad) const;
 
   /// Area of the annular sector [m^2].
   double areaM2() const;
