@@ -7,12 +7,71 @@
 #include "human_friendly_robot/sim/ground_truth.h"
 #include "human_friendly_robot/sim/simulator.h"
 
+#include <cmath>
 #include <limits>
 
 namespace hfr::pipeline {
 
 namespace {
+
 constexpr double INF = std::numeric_limits<double>::infinity();
+// SEEN / TRACKABLE: an echo this near a body's rim saw that person [m]. The
+// echo is on its zone's sonar axis, the person anywhere across the cone.
+constexpr double SEEN_M = 0.5;
+
+/// The simulator's people as the VPF's walkers (PipelineParams::walker_truth).
+class TruthWalkers
+{
+public:
+  TruthWalkers(const WalkerTruth& truth, double coast_s) : truth_(truth), coast_s_(coast_s) {}
+
+  /// The walkers, in odom (the start pose's frame, drift aside), for the
+  /// frame the simulator is at; @p seen is fusion's last perception.
+  const std::vector<control::WalkerTrack>& update(const sim::Simulator& sim, const Pose2& robot_start,
+                                                  const Perception& seen)
+  {
+    const std::vector<sim::HumanState>& humans = sim.world().humans();
+    const double now_s = sim.timeS();
+    first_s_.resize(humans.size(), INF);
+    last_s_.resize(humans.size(), -INF);
+    tracks_.clear();
+    for (std::size_t i = 0; i < humans.size(); ++i)
+    {
+      const sim::HumanState& h = humans[i];
+      if (truth_.source != WalkerTruth::Source::ALL)
+      {
+        if (seenNow(sim, seen, h))
+        {
+          if (now_s - last_s_[i] > coast_s_) first_s_[i] = now_s;
+          last_s_[i] = now_s;
+        }
+        if (now_s - last_s_[i] > coast_s_ || now_s - first_s_[i] < truth_.delay_s) continue;
+      }
+      tracks_.push_back(control::WalkerTrack{robot_start.toLocal(h.position_m),
+                                             robot_start.rotateToLocal(h.velocity_m_s), -INF, INF});
+    }
+    return tracks_;
+  }
+
+private:
+  bool seenNow(const sim::Simulator& sim, const Perception& seen, const sim::HumanState& h) const
+  {
+    for (const ZoneReport& z : seen.zones)
+    {
+      if (z.decision != ZoneClass::HUMAN || !std::isfinite(z.range_m)) continue;
+      if (truth_.source == WalkerTruth::Source::TRACKABLE && (!z.arrived || z.planar)) continue;
+      const Vec2 echo = sim.robotPose().toParent(z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad)));
+      if ((echo - h.position_m).norm() - h.radius_m <= SEEN_M) return true;
+    }
+    return false;
+  }
+
+  WalkerTruth truth_;
+  double coast_s_;
+  std::vector<double> first_s_, last_s_;  ///< per person: the current sighting's start, the last sighting [s]
+  std::vector<control::WalkerTrack> tracks_;
+};
+
 }  // namespace
 
 PipelineParams loadPipelineParams(const std::string& dir)
@@ -36,22 +95,15 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
   Pipeline pipeline(params);
   pipeline.setGoal(scenario.robot_start.toLocal(scenario.goal_m));
   sim::DetectionCounts detection;
-  std::vector<control::WalkerTrack> walkers;
+  TruthWalkers truth(params.walker_truth, params.vpf.prediction.coast_s);
   while (!simulator.done())
   {
     const sim::StepOutput& out = simulator.runToNextSensorFrame();
     for (const MotorState& s : out.motor_states) pipeline.onMotorState(s);
     for (const McuFrame& f : out.sensor_frames)
     {
-      if (params.walker_truth)
-      {
-        // Odom is the start pose's frame (odometry drift aside).
-        walkers.clear();
-        for (const sim::HumanState& h : simulator.world().humans())
-          walkers.push_back(control::WalkerTrack{scenario.robot_start.toLocal(h.position_m),
-                                                 scenario.robot_start.rotateToLocal(h.velocity_m_s), -INF, INF});
-        pipeline.overrideWalkers(walkers);
-      }
+      if (params.walker_truth.source != WalkerTruth::Source::TRACKER)
+        pipeline.overrideWalkers(truth.update(simulator, scenario.robot_start, pipeline.fusion().perception));
       if (const std::optional<MotorCommand> c = pipeline.onSensorFrame(f)) simulator.applyCommand(*c);
       const Perception& p = pipeline.fusion().perception;
       if (!p.trusted) continue;

@@ -2,6 +2,9 @@
 
 #include "human_friendly_robot/bridge/fusion_input.h"
 
+#include <cmath>
+#include <stdexcept>
+
 namespace hfr::pipeline {
 
 namespace {
@@ -22,6 +25,27 @@ const char* toString(ControllerKind kind)
   return "unknown";
 }
 
+const char* toString(WalkerTruth::Source source)
+{
+  switch (source)
+  {
+    case WalkerTruth::Source::TRACKER: return "tracker";
+    case WalkerTruth::Source::ALL: return "all";
+    case WalkerTruth::Source::SEEN: return "seen";
+    case WalkerTruth::Source::TRACKABLE: return "trackable";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> WalkerTruth::validate() const
+{
+  std::vector<std::string> e;
+  if (!(std::isfinite(delay_s) && delay_s >= 0.0)) e.push_back("walker_truth.delay_s must be finite and >= 0 s");
+  if (delay_s > 0.0 && source != Source::SEEN && source != Source::TRACKABLE)
+    e.push_back("walker_truth.delay_s needs source seen or trackable");
+  return e;
+}
+
 Pipeline::Pipeline(const PipelineParams& params)
   : params_(params),
     validator_(params.robot, params.bridge.validator),
@@ -30,6 +54,8 @@ Pipeline::Pipeline(const PipelineParams& params)
     odometry_(params.robot.drive),
     commander_(params.robot, params.bridge)
 {
+  if (const std::vector<std::string> e = params.walker_truth.validate(); !e.empty())
+    throw std::invalid_argument("invalid pipeline params: " + e.front());
   state_.stamp_s = -1e9;  // no odometry yet: the controller reports stale input
   if (params.controller == ControllerKind::APF) apf_.emplace(params.apf, params.robot);
 }

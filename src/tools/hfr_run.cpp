@@ -6,6 +6,7 @@
 //   hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack]
 //           [--controller vpf|vpf_no_priority|apf] [--seeds N] [--results FILE]
 //           [--render FILE.avi|DIR] [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]
+//           [--walker-truth[=all|seen|trackable]] [--walker-truth-delay S]
 //
 // --trace (in process) writes one CSV row per sensor frame: the ground truth
 // (robot pose, human positions), fusion's zone decisions (one letter per zone:
@@ -14,7 +15,16 @@
 // evidence::MotionCue), the nearest human and obstacle, and the command with
 // the controller's case and the governor's speed cap (99 = none) and its
 // cause, the velocity terms V_a, V_rephuman, V_roth and V_sum in the robot
-// frame ("x y" each) and whether the stuck escape runs (1/0).
+// frame ("x y" each), whether the stuck escape runs (1/0), whether the
+// walker prediction dodges (1/0), the confident walkers it tracks (world
+// frame, "x y vx vy" each) and per zone whether its echo arrived where the
+// sonars saw free space (a), lies on a line with its neighbours (p), both (b)
+// or neither (.): the tracker takes only the HUMAN echoes marked a.
+//
+// --walker-truth (in process, vpf/prediction enabled) gives the walker
+// prediction the simulator's people instead of its tracker's estimates: all
+// of them, those a HUMAN zone's echo saw lately (seen) or only by the echoes
+// the tracker takes (trackable), after --walker-truth-delay S [s] of sightings.
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -59,7 +69,7 @@ struct Options
   std::string controller = "vpf";
   bool quiet = false;
   bool summary_only = false;
-  bool walker_truth = false;
+  hfr::pipeline::WalkerTruth walker_truth;
 };
 
 /// Sums over all runs for the aggregate summary.
@@ -175,9 +185,11 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
     std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f", walkers.empty() ? "" : " ", w.x(), w.y(), v.x(), v.y());
     walkers += buf;
   }
+  std::string flags;
+  for (const hfr::ZoneReport& z : per.zones) flags += z.arrived ? (z.planar ? 'b' : 'a') : (z.planar ? 'p' : '.');
   out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle)
       << ',' << cmd << ',' << humans << terms << ',' << (c.escaping ? 1 : 0) << ',' << (c.dodging ? 1 : 0) << ','
-      << walkers << '\n';
+      << walkers << ',' << flags << '\n';
 }
 
 int usage(const char* why)
@@ -185,8 +197,10 @@ int usage(const char* why)
   std::fprintf(stderr,
                "%s\nusage: hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack] [--seeds N]\n"
                "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
-               "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only] [--walker-truth]\n"
-               "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n",
+               "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]\n"
+               "               [--walker-truth[=all|seen|trackable]] [--walker-truth-delay S]\n"
+               "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n"
+               "estimates (all, those fusion saw as HUMAN, those by the echoes the tracker takes)\n",
                why);
   return 2;
 }
@@ -275,7 +289,16 @@ int main(int argc, char** argv)
     else if (a == "--config") o.config_dir = value();
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--summary-only") o.summary_only = o.quiet = true;
-    else if (a == "--walker-truth") o.walker_truth = true;
+    else if (a == "--walker-truth" || a.rfind("--walker-truth=", 0) == 0)
+    {
+      using Source = hfr::pipeline::WalkerTruth::Source;
+      const std::string from = a == "--walker-truth" ? "all" : a.substr(a.find('=') + 1);
+      if (from == "all") o.walker_truth.source = Source::ALL;
+      else if (from == "seen") o.walker_truth.source = Source::SEEN;
+      else if (from == "trackable") o.walker_truth.source = Source::TRACKABLE;
+      else return usage("--walker-truth=all|seen|trackable");
+    }
+    else if (a == "--walker-truth-delay") o.walker_truth.delay_s = std::atof(value().c_str());
     else if (a == "--controller") o.controller = value();
     else return usage(("unknown argument " + a).c_str());
   }
@@ -286,7 +309,9 @@ int main(int argc, char** argv)
     return usage("--controller must be vpf, vpf_no_priority or apf");
   if (o.mode == "stack" && o.controller != "vpf") return usage("--controller: the stack always runs the VPF");
   if (o.mode == "stack" && !o.trace.empty()) return usage("--trace works in process only");
-  if (o.mode == "stack" && o.walker_truth) return usage("--walker-truth works in process only");
+  const bool walker_truth = o.walker_truth.source != hfr::pipeline::WalkerTruth::Source::TRACKER;
+  if (o.mode == "stack" && walker_truth) return usage("--walker-truth works in process only");
+  if (const std::vector<std::string> e = o.walker_truth.validate(); !e.empty()) return usage(e.front().c_str());
 
   std::vector<std::string> files;
   for (const auto& s : o.scenarios)
@@ -300,7 +325,7 @@ int main(int argc, char** argv)
     if (o.controller == "vpf_no_priority") params.vpf.human_priority = false;
     if (o.controller == "apf") params.controller = hfr::pipeline::ControllerKind::APF;
     params.walker_truth = o.walker_truth;
-    if (o.walker_truth && !params.vpf.prediction.enabled)
+    if (walker_truth && !params.vpf.prediction.enabled)
     {
       std::fprintf(stderr, "--walker-truth needs vpf/prediction/enabled in %s/vpf.yaml\n", o.config_dir.c_str());
       return 2;
@@ -329,7 +354,7 @@ int main(int argc, char** argv)
     }
     *trace << "scenario,seed,t_s,x_m,y_m,yaw_rad,zones,moving,human_r_m,human_b_rad,obstacle_r_m,obstacle_b_rad,"
               "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m,v_a,v_rep_human,v_rot_human,v_sum,escaping,"
-              "dodging,walkers_xy_v\n";
+              "dodging,walkers_xy_v,arrived_planar\n";
   }
   if (!o.summary_only)
     std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",

@@ -20,6 +20,8 @@
 #include "human_friendly_robot/evidence/fusion_cycle.h"
 
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace hfr::pipeline {
 
@@ -34,6 +36,33 @@ enum class ControllerKind
 /// "vpf" / "apf".
 const char* toString(ControllerKind kind);
 
+/// A research knob of runInProcess(): the VPF's walkers (vpf.prediction) are
+/// the simulator's people, at their true positions and velocities, instead of
+/// its tracker's estimates. With SEEN and TRACKABLE only those fusion sees:
+/// what a perfect tracker could give, which tells coverage and confirmation
+/// time from estimation error (docs/benchmark.md, "Ninth round").
+struct WalkerTruth
+{
+  enum class Source
+  {
+    TRACKER = 0,    ///< the controller's own tracker, as the nodelets run it
+    ALL = 1,        ///< every person, wherever they are
+    SEEN = 2,       ///< the people a HUMAN zone's echo lay on lately (see runInProcess())
+    TRACKABLE = 3,  ///< the same, counting only the echoes the tracker takes (arrived, not planar)
+  };
+  Source source = Source::TRACKER;
+  /// SEEN / TRACKABLE: a person is given only once seen this long without a
+  /// gap longer than vpf.prediction.coast_s [s], >= 0 (a tracker's
+  /// confirmation time: PredictionParams::min_track_age_s).
+  double delay_s = 0.0;
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+/// "tracker" / "all" / "seen" / "trackable".
+const char* toString(WalkerTruth::Source source);
+
 struct PipelineParams
 {
   RobotConfig robot = RobotConfig::reference();
@@ -42,10 +71,8 @@ struct PipelineParams
   bridge::BridgeParams bridge;
   ControllerKind controller = ControllerKind::VPF;
   control::ApfParams apf;  ///< used when controller is APF
-  /// runInProcess() only: the VPF's walkers (vpf.prediction) are the
-  /// simulator's people instead of its tracker's estimates: an upper bound
-  /// for what walker estimation can give.
-  bool walker_truth = false;
+  /// runInProcess() only: where the VPF's walkers (vpf.prediction) come from.
+  WalkerTruth walker_truth;
 };
 
 class Pipeline

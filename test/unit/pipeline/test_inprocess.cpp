@@ -57,3 +57,40 @@ TEST(InProcess, InvalidParamsAreRefused)
   p.bridge.lcm_url = "udpm://239.255.76.67:7667?ttl=1";
   EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
 }
+
+TEST(InProcess, WalkerTruthGivesPeopleOnlyOnceSeenLongEnough)
+{
+  const hfr::sim::Scenario s = hfr::sim::loadScenario(ROOT + "/scenarios/crossing.yaml");
+  hfr::pipeline::PipelineParams p = shippedParams();
+  p.vpf.prediction.enabled = false;
+  const std::string off = withoutWallTime(hfr::pipeline::runInProcess(s, p));
+  p.vpf.prediction.enabled = true;
+  using Source = hfr::pipeline::WalkerTruth::Source;
+  auto run = [&](Source source, double delay_s, int& dodges) {
+    p.walker_truth = hfr::pipeline::WalkerTruth{source, delay_s};
+    dodges = 0;
+    return withoutWallTime(hfr::pipeline::runInProcess(
+        s, p, [&](const hfr::sim::Simulator&, const hfr::pipeline::Pipeline& pl) { dodges += pl.control().dodging; }));
+  };
+  int dodges = 0;
+  // Nobody is seen for a day: no walkers, the controller's own command.
+  EXPECT_EQ(run(Source::SEEN, 86400.0, dodges), off);
+  EXPECT_EQ(dodges, 0);
+  // The crossing person, once fusion sees them, makes the prediction dodge.
+  EXPECT_NE(run(Source::SEEN, 0.0, dodges), off);
+  EXPECT_GT(dodges, 0);
+  EXPECT_NE(run(Source::ALL, 0.0, dodges), off);
+  EXPECT_GT(dodges, 0);
+}
+
+TEST(InProcess, InvalidWalkerTruthIsRefused)
+{
+  hfr::pipeline::PipelineParams p = shippedParams();
+  using Source = hfr::pipeline::WalkerTruth::Source;
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::SEEN, -1.0};
+  EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::ALL, 1.0};  // ALL has no sightings to delay
+  EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::TRACKABLE, 1.0};
+  EXPECT_NO_THROW(hfr::pipeline::Pipeline{p});
+}
