@@ -25,18 +25,6 @@ const char* toString(ControllerKind kind)
   return "unknown";
 }
 
-const char* toString(WalkerTruth::Source source)
-{
-  switch (source)
-  {
-    case WalkerTruth::Source::TRACKER: return "tracker";
-    case WalkerTruth::Source::ALL: return "all";
-    case WalkerTruth::Source::SEEN: return "seen";
-    case WalkerTruth::Source::TRACKABLE: return "trackable";
-  }
-  return "unknown";
-}
-
 std::vector<std::string> WalkerTruth::validate() const
 {
   std::vector<std::string> e;

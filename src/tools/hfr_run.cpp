@@ -298,7 +298,13 @@ int main(int argc, char** argv)
       else if (from == "trackable") o.walker_truth.source = Source::TRACKABLE;
       else return usage("--walker-truth=all|seen|trackable");
     }
-    else if (a == "--walker-truth-delay") o.walker_truth.delay_s = std::atof(value().c_str());
+    else if (a == "--walker-truth-delay")
+    {
+      const std::string v = value();
+      char* end = nullptr;
+      o.walker_truth.delay_s = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0') return usage(("--walker-truth-delay: not a number of seconds: " + v).c_str());
+    }
     else if (a == "--controller") o.controller = value();
     else return usage(("unknown argument " + a).c_str());
   }

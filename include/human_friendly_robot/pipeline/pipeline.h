@@ -60,9 +60,6 @@ struct WalkerTruth
   std::vector<std::string> validate() const;
 };
 
-/// "tracker" / "all" / "seen" / "trackable".
-const char* toString(WalkerTruth::Source source);
-
 struct PipelineParams
 {
   RobotConfig robot = RobotConfig::reference();
