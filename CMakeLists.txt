@@ -288,6 +288,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_contact_analysis.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_run --gtest_output=xml:${_ca_xml}"
     DEPENDENCIES hfr_run)
 
+  # scripts/compare_suites sums what hfr_run reports.
+  set(_cs_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-compare_suites.xml)
+  catkin_run_tests_target(rosunit compare_suites rosunit-compare_suites.xml
+    COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_compare_suites.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME} --gtest_output=xml:${_cs_xml}"
+    DEPENDENCIES hfr_run hfr_generate)
+
   # Full-stack determinism: the same lockstep run three times, once with the
   # nodelet manager frozen again and again; the results must not differ, from
   # each other or from the in-process run. heat_decoy: its PIR triggers made
