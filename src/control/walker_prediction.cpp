@@ -123,18 +123,26 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
   // Nearest pairs first: each echo continues at most one track.
   echo_used_.assign(echoes_.size(), 0);
   track_done_.assign(tracks_.size(), 0);
+  // Each track-echo distance once: a match leaves the other pairs' as they are.
+  const std::size_t n_echoes = echoes_.size();
+  gap_m_.resize(tracks_.size() * n_echoes);
+  for (std::size_t t = 0; t < tracks_.size(); ++t)
+  {
+    const Vec2 predicted = tracks_[t].position_m + dt * tracks_[t].velocity_m_s;
+    for (std::size_t e = 0; e < n_echoes; ++e)
+      gap_m_[t * n_echoes + e] = std::min((nearestOn(echoes_[e], predicted) - predicted).norm(),
+                                          arcGap(history_[t], echoes_[e], dt * tracks_[t].velocity_m_s));
+  }
   for (;;)
   {
     double best = params_.gate_m;
-    std::size_t bt = tracks_.size(), be = echoes_.size();
+    std::size_t bt = tracks_.size(), be = n_echoes;
     for (std::size_t t = 0; t < tracks_.size(); ++t)
     {
       if (track_done_[t]) continue;
-      const Vec2 predicted = tracks_[t].position_m + dt * tracks_[t].velocity_m_s;
-      for (std::size_t e = 0; e < echoes_.size(); ++e)
+      for (std::size_t e = 0; e < n_echoes; ++e)
       {
-        const double d = std::min((nearestOn(echoes_[e], predicted) - predicted).norm(),
-                                  arcGap(history_[t], echoes_[e], dt * tracks_[t].velocity_m_s));
+        const double d = gap_m_[t * n_echoes + e];
         if (!echo_used_[e] && d <= best)
         {
           best = d;

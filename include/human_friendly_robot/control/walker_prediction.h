@@ -127,6 +127,7 @@ private:
   std::vector<Echo> echoes_;        ///< scratch: this frame's echoes, odom
   std::vector<char> echo_used_;     ///< scratch
   std::vector<char> track_done_;    ///< scratch
+  std::vector<double> gap_m_;       ///< scratch: [track * echoes + echo] association distance [m]
   double last_s_ = 0.0;
   bool has_last_ = false;
 };
