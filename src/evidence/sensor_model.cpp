@@ -164,6 +164,14 @@ PirFootprint pirFootprint(const PirConfig& pir, int pir_index, const ZoneGeometr
   const double d_b = width / ZONE_BEARING_SAMPLES;
   const double d_r = (zone.range_max_m - zone.range_min_m) / ZONE_RANGE_SAMPLES;
   const Vec2 origin(pir.x_m, pir.y_m);
+  // The field-of-view test without atan2 for samples clearly inside or
+  // outside (1e-6 rad beyond rounding); those near an edge, and every sample
+  // of a view too narrow or too wide for the bounds, take the exact test.
+  const double half_rad = 0.5 * pir.fov_rad;
+  const bool fast = half_rad > 0.01 && half_rad < PI - 0.01;
+  const double cos_inside = fast ? std::cos(half_rad - 1e-6) : 2.0;    // never "clearly inside"
+  const double cos_outside = fast ? std::cos(half_rad + 1e-6) : -2.0;  // never "clearly outside"
+  const Vec2 axis(std::cos(pir.yaw_rad), std::sin(pir.yaw_rad));
   double seen = 0.0, total = 0.0;
   for (int i = 0; i < ZONE_BEARING_SAMPLES; ++i)
   {
@@ -175,8 +183,13 @@ PirFootprint pirFootprint(const PirConfig& pir, int pir_index, const ZoneGeometr
       const Vec2 rel = r * dir - origin;  // sample seen from the PIR
       const double w = r;                 // polar area element weight
       total += w;
-      if (rel.norm() > pir.max_range_m) continue;
-      if (std::fabs(angleDiff(std::atan2(rel.y(), rel.x()), pir.yaw_rad)) <= 0.5 * pir.fov_rad) seen += w;
+      const double d = rel.norm();
+      if (d > pir.max_range_m) continue;
+      const double along = rel.dot(axis);  // d cos(angle from the axis)
+      if (d > 0.0 && along >= d * cos_inside) seen += w;
+      else if ((d == 0.0 || along > d * cos_outside) &&
+               std::fabs(angleDiff(std::atan2(rel.y(), rel.x()), pir.yaw_rad)) <= half_rad)
+        seen += w;
     }
   }
   f.coverage = total > 0.0 ? clampUnit(seen / total) : 0.0;

@@ -4,30 +4,13 @@
 
 namespace hfr::evidence {
 
-double ZoneGeometry::widthRad() const { return sectorWidthRad(bearing_min_rad, bearing_max_rad); }
-
 double ZoneGeometry::centerRad() const { return sectorCenterRad(bearing_min_rad, bearing_max_rad); }
-
-bool ZoneGeometry::containsBearing(double bearing_rad) const
-{
-  if (!std::isfinite(bearing_rad)) return false;
-  double from_min = wrapAngle(bearing_rad) - bearing_min_rad;
-  if (from_min < 0.0) from_min += 2.0 * PI;
-  // A small slack so that a bearing exactly on a bound is inside despite rounding.
-  constexpr double BOUND_SLACK_RAD = 1e-12;
-  return from_min <= widthRad() + BOUND_SLACK_RAD || from_min >= 2.0 * PI - BOUND_SLACK_RAD;
-}
 
 bool ZoneGeometry::contains(const Vec2& p_m) const
 {
   const double r = p_m.norm();
   if (!(r >= range_min_m && r <= range_max_m)) return false;  // no atan2 for points out of range
   return containsBearing(std::atan2(p_m.y(), p_m.x()));
-}
-
-bool ZoneGeometry::contains(double range_m, double bearing_rad) const
-{
-  return range_m >= range_min_m && range_m <= range_max_m && containsBearing(bearing_rad);
 }
 
 double ZoneGeometry::areaM2() const

@@ -1,6 +1,7 @@
 // Benchmark of the evidence-fusion core: one full 8-zone fusion cycle with all
 // sensors (8 sonars, 4 PIRs, default DISCOUNTED_MEMORY mode) and one two-source
-// Dempster combination. Prints median and p99 in nanoseconds.
+// Dempster combination, and the construction. Prints median and p99 in nanoseconds
+// (construction in microseconds).
 //
 // Usage: bench_fusion [samples] [config dir] [scenario.yaml]   (defaults 20000,
 // config, scenarios/two_humans_one_wall.yaml: run from the repository root).
@@ -170,6 +171,18 @@ int main(int argc, char** argv)
   const Stats c = timeCycles(params, shipped.robot, frames, samples, false, sink);
   const Stats ct = timeCycles(shipped.fusion, shipped.robot, frames, samples, true, sink);
   const Stats cr = timeReplay(shipped, recorded, samples, sink);
+  // Construction (the sensor footprints over the zones): once per nodelet
+  // start, but once per run for the in-process scenario runner.
+  std::vector<double> build_ns(static_cast<std::size_t>(std::max(1, samples / 100)));
+  for (double& ns : build_ns)
+  {
+    const auto start = Clock::now();
+    const FusionCycle cycle(shipped.fusion, shipped.robot);
+    const auto stop = Clock::now();
+    sink += static_cast<double>(cycle.params().zones.size());
+    ns = std::chrono::duration<double, std::nano>(stop - start).count();
+  }
+  const Stats build = summarise(build_ns);
 
   // Two sonar/PIR-like sources, varied so the compiler cannot fold them.
   std::vector<MassFunction> a(COMBINE_BATCH), b(COMBINE_BATCH);
@@ -198,6 +211,8 @@ int main(int argc, char** argv)
               config_dir.c_str(), ct.median_ns, ct.p99_ns, verdict(ct));
   std::printf("as configured, the %zu frames of %s: median %.0f ns, p99 %.0f ns  [target: %s]\n", recorded.size(),
               scenario_file.c_str(), cr.median_ns, cr.p99_ns, verdict(cr));
+  std::printf("construction as configured (%zu samples): median %.0f us, p99 %.0f us\n", build_ns.size(),
+              1e-3 * build.median_ns, 1e-3 * build.p99_ns);
   std::printf("two-source Dempster combination (mean of %d per sample): median %.1f ns, p99 %.1f ns\n",
               COMBINE_BATCH, d.median_ns, d.p99_ns);
   std::printf("(checksum %.3f)\n", sink);

@@ -17,6 +17,9 @@ constexpr double PI = 3.14159265358979323846;
 /// Wraps an angle into (-pi, pi] [rad]. NaN stays NaN.
 inline double wrapAngle(double angle_rad)
 {
+  // Most angles are already wrapped, and remainder() is slow (it sets the
+  // rounding mode): for them it would return the angle itself.
+  if (angle_rad > -PI && angle_rad <= PI) return angle_rad;
   if (!std::isfinite(angle_rad)) return angle_rad;
   double a = std::remainder(angle_rad, 2.0 * PI);  // [-pi, pi]
   if (a <= -PI) a += 2.0 * PI;

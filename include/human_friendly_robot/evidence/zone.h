@@ -6,6 +6,7 @@
 
 #include "human_friendly_robot/common/geometry.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,19 +35,32 @@ struct ZoneGeometry
 
   /// Angular width, counter-clockwise from bearing_min_rad to bearing_max_rad,
   /// in (0, 2 pi] [rad]. Equal bounds mean the full circle. NaN bounds give NaN.
-  double widthRad() const;
+  double widthRad() const { return sectorWidthRad(bearing_min_rad, bearing_max_rad); }
 
   /// Bearing of the sector's bisector, wrapped to (-pi, pi] [rad].
   double centerRad() const;
 
   /// True when @p bearing_rad (any real; wrapped) lies in the sector's angular
   /// extent, bounds included. NaN is never contained.
-  bool containsBearing(double bearing_rad) const;
+  bool containsBearing(double bearing_rad) const
+  {
+    if (!std::isfinite(bearing_rad)) return false;
+    double from_min = wrapAngle(bearing_rad) - bearing_min_rad;
+    if (from_min < 0.0) from_min += 2.0 * PI;
+    // A small slack so that a bearing exactly on a bound is inside despite rounding.
+    constexpr double BOUND_SLACK_RAD = 1e-12;
+    return from_min <= widthRad() + BOUND_SLACK_RAD || from_min >= 2.0 * PI - BOUND_SLACK_RAD;
+  }
 
   /// True when the point @p p_m (base_link) lies in the zone, bounds included.
   bool contains(const Vec2& p_m) const;
   /// contains() of the point at @p range_m [m] and @p bearing_rad [rad] from the base_link origin.
-  bool contains(double range_m, double bearing_rad) const;
+  /// (Inline, like containsBearing(): the footprints at construction test
+  /// every zone against thousands of samples.)
+  bool contains(double range_m, double bearing_rad) const
+  {
+    return range_m >= range_min_m && range_m <= range_max_m && containsBearing(bearing_rad);
+  }
 
   /// Area of the annular sector [m^2].
   double areaM2() const;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -181,6 +182,57 @@ TEST(Unit, PirFootprintMatchesHandGeometry)
   // seen, (1.7^2 - 0.2^2) / (3.2^2 - 0.2^2) = 2.85 / 10.2 of the area.
   p.max_range_m = 1.7;
   EXPECT_NEAR(pirFootprint(p, 0, sector(-22.5, 22.5, 0.2, 3.2)).coverage, 2.85 / 10.2, SAMPLED);
+}
+
+// pirFootprint() decides most samples without atan2; the coverage must be
+// the same double as with the angle test for every sample (the 64 x 64 polar
+// grid of sensor_model.cpp), edges through sample points included.
+double pirCoverageByAngle(const PirConfig& pir, const ZoneGeometry& zone)
+{
+  constexpr int SAMPLES = 64;
+  const double d_b = zone.widthRad() / SAMPLES, d_r = (zone.range_max_m - zone.range_min_m) / SAMPLES;
+  double seen = 0.0, total = 0.0;
+  for (int i = 0; i < SAMPLES; ++i)
+  {
+    const double b = zone.bearing_min_rad + (i + 0.5) * d_b;
+    const Vec2 dir(std::cos(b), std::sin(b));
+    for (int j = 0; j < SAMPLES; ++j)
+    {
+      const double r = zone.range_min_m + (j + 0.5) * d_r;
+      const Vec2 rel = r * dir - Vec2(pir.x_m, pir.y_m);
+      total += r;
+      if (rel.norm() <= pir.max_range_m &&
+          std::fabs(angleDiff(std::atan2(rel.y(), rel.x()), pir.yaw_rad)) <= 0.5 * pir.fov_rad)
+        seen += r;
+    }
+  }
+  return total > 0.0 ? std::min(1.0, seen / total) : 0.0;
+}
+
+TEST(Unit, PirFootprintEqualsTheAngleTestAtEverySample)
+{
+  const double edge_on_sample_rad = (22.5 - 0.5 * 45.0 / 64.0) * DEG;  // zone 0's first sample bearing
+  const double fovs_rad[] = {100.0 * DEG, 30.0 * DEG, 2.0 * edge_on_sample_rad, 0.5 * DEG, 359.0 * DEG, 2.0 * PI};
+  const double yaws_rad[] = {0.0, 0.5 * PI, -0.75 * PI, PI, 0.3};
+  const Vec2 origins[] = {Vec2(0.0, 0.0), Vec2(0.2, 0.0), Vec2(-0.14, 0.14)};
+  int compared = 0;
+  for (const double fov : fovs_rad)
+    for (const double yaw : yaws_rad)
+      for (const Vec2& o : origins)
+        for (const ZoneGeometry& zone : referenceZones())
+        {
+          PirConfig p;
+          p.frame_id = "pir_test";
+          p.fov_rad = fov;
+          p.yaw_rad = yaw;
+          p.x_m = o.x();
+          p.y_m = o.y();
+          p.max_range_m = 3.0;
+          EXPECT_EQ(pirFootprint(p, 0, zone).coverage, pirCoverageByAngle(p, zone))
+              << "fov " << fov << " yaw " << yaw << " at " << o.transpose();
+          ++compared;
+        }
+  EXPECT_EQ(compared, 6 * 5 * 3 * REFERENCE_ZONE_COUNT);
 }
 
 TEST(Unit, SonarMassFollowsTheReadingAgainstTheZone)
