@@ -54,15 +54,20 @@ Masses conjunctive(const Masses& a, const Masses& b)
 {
   Masses out{};
   // Sensor BPAs have two or three focal sets, so skipping zero masses makes
-  // this far cheaper than the full 8 x 8 products.
+  // this far cheaper than the full 8 x 8 products; b's focal sets are listed
+  // once instead of being tested for every focal set of a.
+  FocalSet focal_b[NUM_SETS];
+  int n_b = 0;
+  for (FocalSet j = 0; j < NUM_SETS; ++j)
+    if (b[j] != 0.0) focal_b[n_b++] = j;
   for (FocalSet i = 0; i < NUM_SETS; ++i)
   {
     const double ma = a[i];
     if (ma == 0.0) continue;
-    for (FocalSet j = 0; j < NUM_SETS; ++j)
+    for (int k = 0; k < n_b; ++k)
     {
-      const double mb = b[j];
-      if (mb != 0.0) out[i & j] += ma * mb;  // A_i ∩ B_j = C_k, eq. (1)
+      const FocalSet j = focal_b[k];
+      out[i & j] += ma * b[j];  // A_i ∩ B_j = C_k, eq. (1)
     }
   }
   return out;
