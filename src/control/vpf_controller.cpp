@@ -495,12 +495,10 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
     for (const Vec2& w : scene.walker_positions) walker = walker || (e - w).norm() <= p.body_radius_m + p.merge_m;
     if (!walker) scene.statics.push_back(e);
   }
-  const LimitParams& l = params_.limits;
-  const MotionLimits limits{l.max_speed_m_s,  l.max_angular_speed_rad_s,  l.max_accel_m_s2,
-                            l.max_decel_m_s2, l.max_angular_accel_rad_s2, robot_.radius_m};
   const double v0 = has_prev_ ? prev_v_m_s_ : state.v_m_s;
   const double omega0 = has_prev_ ? prev_omega_rad_s_ : state.omega_rad_s;
-  const DodgeChoice d = chooseCommand(p, limits, v0, omega0, v, omega, out.speed_cap.max_forward_m_s, scene);
+  const DodgeChoice d =
+      chooseCommand(p, params_.limits, robot_.radius_m, v0, omega0, v, omega, out.speed_cap.max_forward_m_s, scene);
   out.predicted_clearance_m = d.clearance_m;
   out.dodging = d.changed;
   v = d.v_m_s;

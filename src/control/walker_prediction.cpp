@@ -224,9 +224,9 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
   track.velocity_m_s = v;
 }
 
-PredictedClearance predictClearance(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
-                                    double omega0_rad_s, double v_m_s, double omega_rad_s,
-                                    const PredictionScene& scene)
+PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,
+                                    double robot_radius_m, double v0_m_s, double omega0_rad_s, double v_m_s,
+                                    double omega_rad_s, const PredictionScene& scene)
 {
   PredictedClearance c{INF, INF};
   if (scene.walker_positions.empty() && scene.statics.empty()) return c;
@@ -248,16 +248,17 @@ PredictedClearance predictClearance(const PredictionParams& params, const Motion
     }
     for (const Vec2& s : scene.statics) c.statics_m = std::min(c.statics_m, std::hypot(s.x() - x, s.y() - y));
   }
-  c.walkers_m -= limits.robot_radius_m;
-  c.statics_m -= limits.robot_radius_m;
+  c.walkers_m -= robot_radius_m;
+  c.statics_m -= robot_radius_m;
   return c;
 }
 
-DodgeChoice chooseCommand(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
-                          double omega0_rad_s, double v_m_s, double omega_rad_s, double max_forward_m_s,
-                          const PredictionScene& scene)
+DodgeChoice chooseCommand(const PredictionParams& params, const LimitParams& limits, double robot_radius_m,
+                          double v0_m_s, double omega0_rad_s, double v_m_s, double omega_rad_s,
+                          double max_forward_m_s, const PredictionScene& scene)
 {
-  const PredictedClearance own = predictClearance(params, limits, v0_m_s, omega0_rad_s, v_m_s, omega_rad_s, scene);
+  const PredictedClearance own =
+      predictClearance(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v_m_s, omega_rad_s, scene);
   DodgeChoice kept{v_m_s, omega_rad_s, false, own.walkers_m};
   if (own.walkers_m >= params.min_clearance_m) return kept;
   const double v_max = std::max(0.0, std::min(limits.max_speed_m_s, max_forward_m_s));
@@ -268,7 +269,8 @@ DodgeChoice chooseCommand(const PredictionParams& params, const MotionLimits& li
     {
       const double v = v_max * i / (params.speed_samples - 1);
       const double omega = limits.max_angular_speed_rad_s * (2.0 * j / (params.turn_samples - 1) - 1.0);
-      const PredictedClearance c = predictClearance(params, limits, v0_m_s, omega0_rad_s, v, omega, scene);
+      const PredictedClearance c =
+          predictClearance(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v, omega, scene);
       if (c.statics_m < params.min_static_clearance_m) continue;
       if (c.walkers_m >= params.min_clearance_m)
       {

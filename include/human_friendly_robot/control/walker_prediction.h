@@ -23,6 +23,7 @@
 #include "human_friendly_robot/common/geometry.h"
 #include "human_friendly_robot/common/perception.h"
 #include "human_friendly_robot/common/robot_config.h"
+#include "human_friendly_robot/control/limit_params.h"
 
 #include <string>
 #include <vector>
@@ -132,17 +133,6 @@ private:
   bool has_last_ = false;
 };
 
-/// The robot's limits as the prediction needs them.
-struct MotionLimits
-{
-  double max_speed_m_s = 0.5;
-  double max_angular_speed_rad_s = 1.5;
-  double max_accel_m_s2 = 1.0;
-  double max_decel_m_s2 = 1.0;
-  double max_angular_accel_rad_s2 = 4.0;
-  double robot_radius_m = 0.2;
-};
-
 /// What chooseCommand() decided.
 struct DodgeChoice
 {
@@ -171,10 +161,11 @@ struct PredictionScene
 
 /// Clearances over the horizon when the robot, now at rest in its own
 /// frame with velocity (@p v0_m_s, @p omega0_rad_s), ramps to and holds
-/// (@p v_m_s, @p omega_rad_s) and every walker keeps its velocity.
-PredictedClearance predictClearance(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
-                                    double omega0_rad_s, double v_m_s, double omega_rad_s,
-                                    const PredictionScene& scene);
+/// (@p v_m_s, @p omega_rad_s) within @p limits and every walker keeps its
+/// velocity. Clearances are from the rim of a robot of @p robot_radius_m [m].
+PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,
+                                    double robot_radius_m, double v0_m_s, double omega0_rad_s, double v_m_s,
+                                    double omega_rad_s, const PredictionScene& scene);
 
 /// Keeps (@p v_m_s, @p omega_rad_s) when its predicted clearance from the
 /// walkers is at least min_clearance_m; else the candidate command nearest
@@ -183,8 +174,8 @@ PredictedClearance predictClearance(const PredictionParams& params, const Motion
 /// walkers among those clear of the static echoes (none: the command as it
 /// is, left to the governor). Candidates drive forward only, at most
 /// @p max_forward_m_s (the governor's cap: a dodge it would stop is no dodge).
-DodgeChoice chooseCommand(const PredictionParams& params, const MotionLimits& limits, double v0_m_s,
-                          double omega0_rad_s, double v_m_s, double omega_rad_s, double max_forward_m_s,
-                          const PredictionScene& scene);
+DodgeChoice chooseCommand(const PredictionParams& params, const LimitParams& limits, double robot_radius_m,
+                          double v0_m_s, double omega0_rad_s, double v_m_s, double omega_rad_s,
+                          double max_forward_m_s, const PredictionScene& scene);
 
 }  // namespace hfr::control

@@ -26,11 +26,9 @@ void seePerson(Perception& p, const Vec2& centre, bool arrived = true)
     if (z.decision == ZoneClass::HUMAN) z.arrived = arrived;
 }
 
-MotionLimits limits()
-{
-  const RobotConfig& r = test::robot();
-  return MotionLimits{0.5, 1.5, 1.0, 1.0, 4.0, r.radius_m};
-}
+// The defaults: 0.5 m/s, 1.5 rad/s, 1 m/s^2 either way, 4 rad/s^2.
+const LimitParams LIMITS;
+const double RADIUS_M = test::robot().radius_m;
 
 TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
 {
@@ -202,12 +200,12 @@ TEST(PredictClearance, RampsTheRobotAndMovesTheWalkers)
   scene.walker_positions = {Vec2(2.0, 0.0)};
   scene.walker_velocities = {Vec2::Zero()};
   // From rest to 0.5 m/s at 1 m/s^2: 0.1 * (0.1 + 0.2 + 0.3 + 0.4 + 26 * 0.5) = 1.4 m in 3 s.
-  PredictedClearance c = predictClearance(params, limits(), 0.0, 0.0, 0.5, 0.0, scene);
+  PredictedClearance c = predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.5, 0.0, scene);
   EXPECT_NEAR(c.walkers_m, 2.0 - 1.4 - 0.2 - BODY_M, 1e-9);
   EXPECT_TRUE(std::isinf(c.statics_m));
   // Standing, with the walker coming at 1 m/s: they walk into the robot.
   scene.walker_velocities = {Vec2(-1.0, 0.0)};
-  c = predictClearance(params, limits(), 0.0, 0.0, 0.0, 0.0, scene);
+  c = predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.0, 0.0, scene);
   EXPECT_NEAR(c.walkers_m, -0.2 - BODY_M, 1e-9);
 }
 
@@ -219,13 +217,13 @@ TEST(ChooseCommand, KeepsAClearCommandAndReplacesOneIntoAWalkersPath)
   // cross the robot's path when it gets there at 0.5 m/s.
   scene.walker_positions = {Vec2(1.5, -1.5)};
   scene.walker_velocities = {Vec2(0.0, 1.0)};
-  const DodgeChoice d = chooseCommand(params, limits(), 0.5, 0.0, 0.5, 0.0, 0.5, scene);
+  const DodgeChoice d = chooseCommand(params, LIMITS, RADIUS_M, 0.5, 0.0, 0.5, 0.0, 0.5, scene);
   EXPECT_TRUE(d.changed);
   EXPECT_GE(d.clearance_m, params.min_clearance_m);
   EXPECT_LE(d.v_m_s, 0.5);
   // Walking away from the robot's path instead: nothing to change.
   scene.walker_velocities = {Vec2(0.0, -1.0)};
-  const DodgeChoice keep = chooseCommand(params, limits(), 0.5, 0.0, 0.5, 0.0, 0.5, scene);
+  const DodgeChoice keep = chooseCommand(params, LIMITS, RADIUS_M, 0.5, 0.0, 0.5, 0.0, 0.5, scene);
   EXPECT_FALSE(keep.changed);
   EXPECT_EQ(keep.v_m_s, 0.5);
   EXPECT_EQ(keep.omega_rad_s, 0.0);
@@ -237,13 +235,13 @@ TEST(ChooseCommand, StaysWithinTheCapAndClearOfStaticEchoes)
   PredictionScene scene;
   scene.walker_positions = {Vec2(1.5, -1.5)};
   scene.walker_velocities = {Vec2(0.0, 1.0)};
-  const DodgeChoice capped = chooseCommand(params, limits(), 0.5, 0.0, 0.5, 0.0, 0.2, scene);
+  const DodgeChoice capped = chooseCommand(params, LIMITS, RADIUS_M, 0.5, 0.0, 0.5, 0.0, 0.2, scene);
   EXPECT_LE(capped.v_m_s, 0.2 + 1e-12);
   // Walls all round but behind the robot's start: no candidate is clear of
   // them, so the command stays as it was (the governor deals with walls).
   for (int k = 0; k < 16; ++k)
     scene.statics.push_back(0.3 * Vec2(std::cos(k * PI / 8.0), std::sin(k * PI / 8.0)));
-  const DodgeChoice boxed = chooseCommand(params, limits(), 0.0, 0.0, 0.5, 0.0, 0.5, scene);
+  const DodgeChoice boxed = chooseCommand(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.5, 0.0, 0.5, scene);
   EXPECT_FALSE(boxed.changed);
   EXPECT_EQ(boxed.v_m_s, 0.5);
 }
