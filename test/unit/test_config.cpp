@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 namespace {
 
 constexpr double EXACT = 1e-12;
@@ -31,6 +34,23 @@ TEST(Geometry, WrapAngleMapsIntoHalfOpenInterval)
   EXPECT_NEAR(hfr::wrapAngle(-0.5), -0.5, EXACT);
   EXPECT_NEAR(hfr::angleDiff(-3.0, 3.0), 2.0 * hfr::PI - 6.0, EXACT);
   EXPECT_TRUE(std::isnan(hfr::wrapAngle(NAN)));
+}
+
+// wrapAngle() skips remainder() for angles already in (-pi, pi]: the same
+// doubles as remainder() gives, at the bounds and next to them too.
+TEST(Geometry, WrapAngleOfAWrappedAngleIsWhatRemainderGives)
+{
+  auto by_remainder = [](double a) {
+    double w = std::remainder(a, 2.0 * hfr::PI);
+    if (w <= -hfr::PI) w += 2.0 * hfr::PI;
+    return w;
+  };
+  std::vector<double> angles = {hfr::PI, -hfr::PI, std::nextafter(hfr::PI, 0.0), std::nextafter(-hfr::PI, 0.0),
+                                std::nextafter(hfr::PI, 4.0), std::nextafter(-hfr::PI, -4.0), 0.0, -0.0,
+                                1e-300, -1e-300, 7.0, -7.0, 1e6};
+  for (int k = -1000; k <= 1000; ++k) angles.push_back(k * 0.0031415);
+  for (const double a : angles) EXPECT_EQ(hfr::wrapAngle(a), by_remainder(a)) << a;
+  EXPECT_EQ(hfr::wrapAngle(INFINITY), INFINITY);
 }
 
 TEST(Geometry, PoseTransformsAreInverse)
