@@ -4,6 +4,7 @@
 #include "human_friendly_robot/config/fusion_params_yaml.h"
 #include "human_friendly_robot/config/robot_config_yaml.h"
 #include "human_friendly_robot/config/vpf_params_yaml.h"
+#include "human_friendly_robot/control/vpf_terms.h"
 #include "human_friendly_robot/sim/ground_truth.h"
 #include "human_friendly_robot/sim/simulator.h"
 
@@ -60,7 +61,7 @@ private:
     {
       if (z.decision != ZoneClass::HUMAN || !std::isfinite(z.range_m)) continue;
       if (truth_.source == WalkerTruth::Source::TRACKABLE && (!z.arrived || z.planar)) continue;
-      const Vec2 echo = sim.robotPose().toParent(z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad)));
+      const Vec2 echo = sim.robotPose().toParent(z.range_m * control::bearingUnit(z.bearing_rad));
       if ((echo - h.position_m).norm() - h.radius_m <= SEEN_M) return true;
     }
     return false;
