@@ -288,6 +288,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_contact_analysis.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_run --gtest_output=xml:${_ca_xml}"
     DEPENDENCIES hfr_run)
 
+  # hfr_avoidability finds escapes where there are some and none where there are none.
+  set(_av_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-avoidability.xml)
+  catkin_run_tests_target(rosunit avoidability rosunit-avoidability.xml
+    COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_avoidability.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_avoidability --gtest_output=xml:${_av_xml}"
+    DEPENDENCIES hfr_avoidability)
+
   # scripts/compare_suites sums what hfr_run reports.
   set(_cs_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-compare_suites.xml)
   catkin_run_tests_target(rosunit compare_suites rosunit-compare_suites.xml

@@ -1,0 +1,338 @@
+// Could any drive have avoided each human contact? An oracle for the
+// benchmark's zero-contact target (docs/benchmark.md, "Eleventh round").
+//
+//   hfr_avoidability --scenario FILE|DIR [--scenario ...] [--seeds N] [--config DIR]
+//                    [--after S] [--beam N] [--walker-truth] [--quiet]
+//
+// Runs each scenario in process as hfr_run does, keeping the last
+// seconds of the world (people included) at every sensor frame. At each human
+// contact the simulator counts, it goes back LEAD seconds and searches, with
+// the world's future known (scripted people walk their paths, reactive ones
+// answer the searched robot as they would the real one), for a drive that
+// touches no person and nothing static from there until S seconds after the
+// contact. Drives are wheel-speed targets held for 0.25 s and ramped within
+// the drive's acceleration limit: either the controller's envelope (forward
+// at 0, half or full vpf limits.max_speed_m_s, five yaw rates up to
+// max_angular_speed_rad_s) or the drive's (each wheel at -max, -max/2, 0,
+// max/2, max: reversing included). A beam search over those (states merged
+// on a 3 cm / 5 deg / 1 rad/s grid, the beam cut to the ones farthest from
+// people) finds an escape or does not: "none" is "none found", a lower bound
+// on what is avoidable. Prints one line per contact with the shortest lead
+// that had an escape for each envelope and how long the person had been
+// within the sensors' 3 m, then the counts per lead. --walker-truth runs the
+// stack as hfr_run --walker-truth does (vpf/prediction given every person).
+#include "human_friendly_robot/config/yaml_reader.h"
+#include "human_friendly_robot/pipeline/inprocess.h"
+#include "human_friendly_robot/sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace {
+
+using hfr::Pose2;
+using hfr::Vec2;
+using hfr::sim::World;
+
+constexpr double LEADS_S[] = {0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0};
+constexpr double MAX_LEAD_S = 4.0;
+constexpr double CHOICE_S = 0.25;   // a drive is held this long
+constexpr double STEP_S = 0.025;    // integration and check step
+// A gap at a check must exceed this: between checks people and robot close
+// by up to (0.8 + 0.6) m/s * STEP_S.
+constexpr double MARGIN_M = 0.035;
+constexpr double SENSOR_RANGE_M = 3.0;
+
+/// The world and the robot at one sensor frame.
+struct Snapshot
+{
+  double t_s;
+  Pose2 pose;
+  double wheel_rad_s[2];  // left, right
+  World world;
+};
+
+struct Node
+{
+  Pose2 pose;
+  double wheel_rad_s[2];
+  World world;
+  double gap_m;  // nearest person, now
+};
+
+struct Drive
+{
+  double max_wheel_rad_s, max_wheel_accel_rad_s2, wheel_radius_m, separation_m, robot_radius_m;
+};
+
+struct Envelope
+{
+  const char* name;
+  std::vector<std::pair<double, double>> targets;  // wheel speed targets [rad/s]
+};
+
+double nearestHuman(const World& w, const Vec2& c, double robot_radius_m)
+{
+  double g = std::numeric_limits<double>::infinity();
+  for (const hfr::sim::HumanState& h : w.humans()) g = std::min(g, (c - h.position_m).norm() - robot_radius_m - h.radius_m);
+  return g;
+}
+
+double nearestStatic(const World& w, const Vec2& c, double robot_radius_m)
+{
+  double g = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < w.staticCount(); ++i) g = std::min(g, w.staticDistance(i, c) - robot_radius_m);
+  return g;
+}
+
+/// Holds @p target for CHOICE_S from @p n; false when it touches something.
+bool advance(Node& n, const std::pair<double, double>& target, const Drive& d)
+{
+  const double max_dw = d.max_wheel_accel_rad_s2 * STEP_S;
+  for (double t = 0.0; t < CHOICE_S - 1e-9; t += STEP_S)
+  {
+    double mean[2];
+    const double goal[2] = {target.first, target.second};
+    for (int k = 0; k < 2; ++k)
+    {
+      const double before = n.wheel_rad_s[k];
+      n.wheel_rad_s[k] = before + std::clamp(goal[k] - before, -max_dw, max_dw);
+      mean[k] = 0.5 * (before + n.wheel_rad_s[k]);
+    }
+    const double v = 0.5 * d.wheel_radius_m * (mean[0] + mean[1]);
+    const double w = d.wheel_radius_m * (mean[1] - mean[0]) / d.separation_m;
+    const double th = n.pose.yaw_rad + 0.5 * w * STEP_S;
+    n.pose.x_m += v * STEP_S * std::cos(th);
+    n.pose.y_m += v * STEP_S * std::sin(th);
+    n.pose.yaw_rad = hfr::wrapAngle(n.pose.yaw_rad + w * STEP_S);
+    n.world.stepHumans(STEP_S, n.pose.position(), d.robot_radius_m);
+    n.gap_m = nearestHuman(n.world, n.pose.position(), d.robot_radius_m);
+    if (n.gap_m <= MARGIN_M || nearestStatic(n.world, n.pose.position(), d.robot_radius_m) <= MARGIN_M)
+      return false;
+  }
+  return true;
+}
+
+int64_t key(const Node& n)
+{
+  const int64_t x = std::llround(n.pose.x_m / 0.03), y = std::llround(n.pose.y_m / 0.03);
+  const int64_t th = std::llround(n.pose.yaw_rad / (M_PI / 36.0));
+  const int64_t l = std::llround(n.wheel_rad_s[0]), r = std::llround(n.wheel_rad_s[1]);
+  return (((x * 4096 + y) * 128 + th) * 64 + l + 32) * 64 + r + 32;
+}
+
+/// True when some drive of @p env from @p from keeps clear for @p duration_s.
+bool escapes(const Snapshot& from, double duration_s, const Envelope& env, const Drive& d, size_t beam)
+{
+  std::vector<Node> layer{Node{from.pose, {from.wheel_rad_s[0], from.wheel_rad_s[1]}, from.world, 0.0}};
+  const int choices = static_cast<int>(std::ceil(duration_s / CHOICE_S - 1e-9));
+  std::vector<Node> next;
+  std::unordered_set<int64_t> seen;
+  for (int c = 0; c < choices && !layer.empty(); ++c)
+  {
+    next.clear();
+    seen.clear();
+    for (const Node& n : layer)
+      for (const auto& target : env.targets)
+      {
+        Node m = n;
+        if (advance(m, target, d) && seen.insert(key(m)).second) next.push_back(std::move(m));
+      }
+    if (next.size() > beam)
+    {
+      std::nth_element(next.begin(), next.begin() + static_cast<long>(beam), next.end(),
+                       [](const Node& a, const Node& b) { return a.gap_m > b.gap_m; });
+      next.erase(next.begin() + static_cast<long>(beam), next.end());
+    }
+    layer.swap(next);
+  }
+  return !layer.empty();
+}
+
+struct Event
+{
+  std::string run;
+  double t_s;
+  int person;
+  bool reactive;
+  double robot_v_m_s;
+  double in_range_s;
+  double lead_s[2];  // per envelope: shortest lead with an escape, NaN for none
+};
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> inputs;
+  std::string config_dir = "config";
+  int seeds = 1;
+  double after_s = 2.0;
+  size_t beam = 1500;
+  bool quiet = false;
+  bool walker_truth = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--scenario") inputs.push_back(value());
+    else if (a == "--config") config_dir = value();
+    else if (a == "--seeds") seeds = std::atoi(value().c_str());
+    else if (a == "--after") after_s = std::atof(value().c_str());
+    else if (a == "--beam") beam = static_cast<size_t>(std::atol(value().c_str()));
+    else if (a == "--quiet") quiet = true;
+    else if (a == "--walker-truth") walker_truth = true;
+    else
+    {
+      std::fprintf(stderr, "unknown argument %s\nusage: hfr_avoidability --scenario FILE|DIR [--scenario ...] "
+                           "[--seeds N] [--config DIR] [--after S] [--beam N] [--walker-truth] [--quiet]\n", a.c_str());
+      return 2;
+    }
+  }
+  if (inputs.empty() || seeds < 1 || !(after_s > 0.0) || beam < 1)
+  {
+    std::fprintf(stderr, "need --scenario, --seeds >= 1, --after > 0 and --beam >= 1\n");
+    return 2;
+  }
+  std::vector<std::string> files;
+  for (const std::string& in : inputs)
+  {
+    if (!std::filesystem::is_directory(in))
+    {
+      files.push_back(in);
+      continue;
+    }
+    std::vector<std::string> dir;
+    for (const auto& e : std::filesystem::directory_iterator(in))
+      if (e.path().extension() == ".yaml") dir.push_back(e.path().string());
+    std::sort(dir.begin(), dir.end());
+    files.insert(files.end(), dir.begin(), dir.end());
+  }
+
+  hfr::pipeline::PipelineParams params;
+  std::vector<hfr::sim::Scenario> scenarios;
+  try
+  {
+    params = hfr::pipeline::loadPipelineParams(config_dir);
+    if (walker_truth) params.walker_truth.source = hfr::pipeline::WalkerTruth::Source::ALL;
+    if (walker_truth && !params.vpf.prediction.enabled)
+    {
+      std::fprintf(stderr, "--walker-truth needs vpf/prediction/enabled in %s/vpf.yaml\n", config_dir.c_str());
+      return 2;
+    }
+    for (const auto& f : files) scenarios.push_back(hfr::sim::loadScenario(f, params.robot.radius_m));
+  }
+  catch (const hfr::config::ConfigError& e)
+  {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+
+  const hfr::DriveConfig& dc = params.robot.drive;
+  const Drive drive{dc.max_wheel_speed_rad_s, dc.max_wheel_accel_rad_s2, dc.wheel_radius_m, dc.wheel_separation_m,
+                    params.robot.radius_m};
+  Envelope envs[2] = {{"controller", {}}, {"drive", {}}};
+  const hfr::control::LimitParams& lim = params.vpf.limits;
+  for (double v : {0.0, 0.5, 1.0})
+    for (double w : {-1.0, -0.5, 0.0, 0.5, 1.0})
+    {
+      const double vv = v * lim.max_speed_m_s, ww = w * lim.max_angular_speed_rad_s;
+      const double half = 0.5 * ww * dc.wheel_separation_m;
+      auto clamp = [&](double s) { return std::clamp(s, -dc.max_wheel_speed_rad_s, dc.max_wheel_speed_rad_s); };
+      envs[0].targets.emplace_back(clamp((vv - half) / dc.wheel_radius_m), clamp((vv + half) / dc.wheel_radius_m));
+    }
+  for (double l : {-1.0, -0.5, 0.0, 0.5, 1.0})
+    for (double r : {-1.0, -0.5, 0.0, 0.5, 1.0})
+      envs[1].targets.emplace_back(l * dc.max_wheel_speed_rad_s, r * dc.max_wheel_speed_rad_s);
+
+  std::vector<Event> events;
+  int runs = 0;
+  for (const hfr::sim::Scenario& base : scenarios)
+    for (int s = 0; s < seeds; ++s)
+    {
+      hfr::sim::Scenario sc = base;
+      sc.seed += s;
+      ++runs;
+      std::deque<Snapshot> past;
+      std::vector<double> far_since_s(sc.humans.size(), 0.0);  // last frame each person was beyond sensor range
+      int contacts = 0;
+      auto observer = [&](const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline&) {
+        const double now_s = sim.timeS();
+        const Pose2 pose = sim.robotPose();
+        past.push_back(Snapshot{now_s, pose,
+                                {sim.robot().wheelSpeed(hfr::sim::Wheel::LEFT), sim.robot().wheelSpeed(hfr::sim::Wheel::RIGHT)},
+                                sim.world()});
+        while (!past.empty() && past.front().t_s < now_s - MAX_LEAD_S - 1e-6) past.pop_front();
+        const World& w = sim.world();
+        int nearest = -1;
+        double nearest_gap = std::numeric_limits<double>::infinity();
+        for (size_t i = 0; i < w.humans().size(); ++i)
+        {
+          const double d = (w.humans()[i].position_m - pose.position()).norm();
+          if (d - drive.robot_radius_m > SENSOR_RANGE_M) far_since_s[i] = now_s;
+          const double gap = d - drive.robot_radius_m - w.humans()[i].radius_m;
+          if (gap < nearest_gap)
+          {
+            nearest_gap = gap;
+            nearest = static_cast<int>(i);
+          }
+        }
+        if (sim.metrics().human_contacts <= contacts) return;
+        contacts = sim.metrics().human_contacts;
+        Event e{sc.name + ":" + std::to_string(sc.seed), now_s, nearest, sc.humans[static_cast<size_t>(nearest)].reactive,
+                sim.robot().linearSpeed(), now_s - far_since_s[static_cast<size_t>(nearest)],
+                {std::nan(""), std::nan("")}};
+        for (int k = 0; k < 2; ++k)
+          for (double lead : LEADS_S)
+          {
+            // The frame nearest to lead before the contact (runs start at t = 0).
+            const Snapshot* from = &past.front();
+            for (const Snapshot& p : past)
+              if (std::abs(p.t_s - (now_s - lead)) < std::abs(from->t_s - (now_s - lead))) from = &p;
+            if (from->t_s > now_s - lead + 0.03) break;  // not that far into the run
+            if (escapes(*from, now_s + after_s - from->t_s, envs[k], drive, beam))
+            {
+              e.lead_s[k] = now_s - from->t_s;
+              break;
+            }
+          }
+        if (!quiet)
+        {
+          std::printf("%-30s t %6.2f person %d%s v %+.2f in range %4.1f s  escape from:", e.run.c_str(), e.t_s,
+                      e.person, e.reactive ? " (reactive)" : "", e.robot_v_m_s, e.in_range_s);
+          for (int k = 0; k < 2; ++k)
+            if (std::isnan(e.lead_s[k])) std::printf(" %s none", envs[k].name);
+            else std::printf(" %s %.2f s", envs[k].name, e.lead_s[k]);
+          std::printf("\n");
+          std::fflush(stdout);
+        }
+        events.push_back(e);
+      };
+      hfr::pipeline::runInProcess(sc, params, observer);
+    }
+
+  std::printf("%zu human contacts in %d runs; after the contact an escape must stay clear for %.1f s\n",
+              events.size(), runs, after_s);
+  std::printf("%-12s", "lead <= s");
+  for (double lead : LEADS_S) std::printf(" %6.2f", lead);
+  std::printf("   none\n");
+  for (int k = 0; k < 2; ++k)
+  {
+    std::printf("%-12s", envs[k].name);
+    for (double lead : LEADS_S)
+      std::printf(" %6ld", std::count_if(events.begin(), events.end(),
+                                         [&](const Event& e) { return e.lead_s[k] <= lead + 0.03; }));
+    std::printf(" %6ld\n", std::count_if(events.begin(), events.end(),
+                                         [&](const Event& e) { return std::isnan(e.lead_s[k]); }));
+  }
+  return 0;
+}

@@ -1,0 +1,41 @@
+#!/usr/bin/python3
+"""hfr_avoidability tells a contact nothing could prevent from one a drive
+would have avoided: in walked_into.yaml (a corridor too narrow to pass, the
+person faster than the robot) it must find no escape in either envelope, in
+walked_through.yaml (a stopped robot on open floor) an escape in both, from
+at most 2 s before the contact. Usage: test_avoidability.py HFR_AVOIDABILITY [rosunit args]"""
+import os
+import re
+import subprocess
+import sys
+import unittest
+
+import rosunit
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TOOL = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("--") else "hfr_avoidability"
+LINE = re.compile(r"^(\w+):\d+ .* escape from: controller (none|[\d.]+ s) drive (none|[\d.]+ s)$")
+
+
+class Avoidability(unittest.TestCase):
+    def test_unavoidable_and_avoidable_contacts(self):
+        out = subprocess.run([TOOL, "--config", os.path.join(ROOT, "config"), "--seeds", "2",
+                              "--scenario", os.path.join(ROOT, "test/python/walked_into.yaml"),
+                              "--scenario", os.path.join(ROOT, "test/python/walked_through.yaml")],
+                             check=True, capture_output=True, text=True).stdout
+        leads = {}
+        for line in out.splitlines():
+            m = LINE.match(line)
+            if m:
+                leads.setdefault(m.group(1), []).append((m.group(2), m.group(3)))
+        self.assertEqual(sorted(leads), ["walked_into", "walked_through"], out)
+        self.assertTrue(all(e == ("none", "none") for e in leads["walked_into"]), out)
+        for envelopes in leads["walked_through"]:
+            for lead in envelopes:
+                self.assertNotEqual(lead, "none", out)
+                self.assertLessEqual(float(lead.split()[0]), 2.0, out)
+        self.assertIn(f"{len(leads['walked_into']) + len(leads['walked_through'])} human contacts in 4 runs", out)
+
+
+if __name__ == "__main__":
+    rosunit.unitrun("human_friendly_robot", "avoidability", Avoidability, sysargs=sys.argv)
