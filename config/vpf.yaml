@@ -118,3 +118,10 @@ vpf:
     # 2 (2), 1.69 / 1.84 %: the choice works, the estimates from sonars
     # 45 deg apart are not yet good enough (docs/benchmark.md, "Eighth round").
     enabled: false
+    # Opt-in: a dodge is capped as if HUMAN zones were objects, not by the
+    # governor's human cap (a robot held still is walked into). Six suites
+    # with the simulator's people: human contacts 18 (15 runs) -> 9 (9),
+    # obstacle contacts 4 -> 4; with the tracker's estimates 98 (78) -> 103
+    # (83) and 8 -> 15 obstacle contacts, so it stays off with the
+    # prediction (docs/benchmark.md, "Eleventh round").
+    past_human_cap: false

@@ -127,6 +127,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("min_static_clearance_m", q.min_static_clearance_m);
   w.get("speed_samples", q.speed_samples);
   w.get("turn_samples", q.turn_samples);
+  w.get("past_human_cap", q.past_human_cap);
   w.finish();
 
   r.finish();

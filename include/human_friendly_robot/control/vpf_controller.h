@@ -179,7 +179,8 @@ private:
   void slideAlongObstacles(const Perception& perception, Vec2& v_sum) const;
   /// Replaces the target command (@p v, @p omega) by one clear of the
   /// predicted walkers (PredictionParams), within out.speed_cap.
-  void dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v, double& omega);
+  void dodgeWalkers(const RobotState& state, const Perception& perception, double max_forward_m_s, VpfOutput& out,
+                    double& v, double& omega);
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;
