@@ -19,7 +19,11 @@
 // people) finds an escape or does not: "none" is "none found", a lower bound
 // on what is avoidable. Prints one line per contact with the shortest lead
 // that had an escape for each envelope and how long the person had been
-// within the sensors' 3 m, then the counts per lead. --walker-truth runs the
+// within the sensors' 3 m, and what the stack knew of that person in the
+// 0.5 s up to the controller's lead: a HUMAN zone's echo within 0.5 m of
+// their body (H), one that arrived where the sonars saw free space and off
+// wall lines, as the tracker takes them (A), a confident track of
+// vpf/prediction within 0.5 m (T, prediction on only); then the counts. --walker-truth runs the
 // stack as hfr_run --walker-truth does (vpf/prediction given every person).
 #include "human_friendly_robot/config/yaml_reader.h"
 #include "human_friendly_robot/pipeline/inprocess.h"
@@ -53,13 +57,42 @@ constexpr double MARGIN_M = 0.035;
 constexpr double SENSOR_RANGE_M = 3.0;
 
 /// The world and the robot at one sensor frame.
+// What the stack knew of a person at a frame (bits).
+constexpr char SEEN = 1, ARRIVED = 2, TRACKED = 4;
+constexpr double SEEN_M = 0.5;
+
 struct Snapshot
 {
   double t_s;
   Pose2 pose;
   double wheel_rad_s[2];  // left, right
   World world;
+  std::vector<char> known;  // per person: SEEN | ARRIVED | TRACKED
 };
+
+/// SEEN | ARRIVED | TRACKED per person at this frame.
+std::vector<char> knowledge(const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline& p, const Pose2& odom_origin)
+{
+  const std::vector<hfr::sim::HumanState>& humans = sim.world().humans();
+  std::vector<char> known(humans.size(), 0);
+  for (size_t i = 0; i < humans.size(); ++i)
+  {
+    const hfr::sim::HumanState& h = humans[i];
+    for (const hfr::ZoneReport& z : p.fusion().perception.zones)
+    {
+      if (z.decision != hfr::ZoneClass::HUMAN || !std::isfinite(z.range_m)) continue;
+      const Vec2 echo = sim.robotPose().toParent(z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad)));
+      if ((echo - h.position_m).norm() - h.radius_m > SEEN_M) continue;
+      known[i] |= SEEN;
+      if (z.arrived && !z.planar) known[i] |= ARRIVED;
+    }
+    const hfr::control::WalkerTracker& tracker = p.vpf().walkers();
+    for (const hfr::control::WalkerTrack& t : tracker.tracks())
+      if (tracker.confident(t) && (odom_origin.toParent(t.position_m) - h.position_m).norm() - h.radius_m <= SEEN_M)
+        known[i] |= TRACKED;
+  }
+  return known;
+}
 
 struct Node
 {
@@ -167,6 +200,7 @@ struct Event
   double robot_v_m_s;
   double in_range_s;
   double lead_s[2];  // per envelope: shortest lead with an escape, NaN for none
+  char known;        // SEEN | ARRIVED | TRACKED over the 0.5 s up to the controller's lead
 };
 
 }  // namespace
@@ -265,12 +299,12 @@ int main(int argc, char** argv)
       std::deque<Snapshot> past;
       std::vector<double> far_since_s(sc.humans.size(), 0.0);  // last frame each person was beyond sensor range
       int contacts = 0;
-      auto observer = [&](const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline&) {
+      auto observer = [&](const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline& pipeline) {
         const double now_s = sim.timeS();
         const Pose2 pose = sim.robotPose();
         past.push_back(Snapshot{now_s, pose,
                                 {sim.robot().wheelSpeed(hfr::sim::Wheel::LEFT), sim.robot().wheelSpeed(hfr::sim::Wheel::RIGHT)},
-                                sim.world()});
+                                sim.world(), knowledge(sim, pipeline, sc.robot_start)});
         while (!past.empty() && past.front().t_s < now_s - MAX_LEAD_S - 1e-6) past.pop_front();
         const World& w = sim.world();
         int nearest = -1;
@@ -290,7 +324,7 @@ int main(int argc, char** argv)
         contacts = sim.metrics().human_contacts;
         Event e{sc.name + ":" + std::to_string(sc.seed), now_s, nearest, sc.humans[static_cast<size_t>(nearest)].reactive,
                 sim.robot().linearSpeed(), now_s - far_since_s[static_cast<size_t>(nearest)],
-                {std::nan(""), std::nan("")}};
+                {std::nan(""), std::nan("")}, 0};
         for (int k = 0; k < 2; ++k)
           for (double lead : LEADS_S)
           {
@@ -305,6 +339,10 @@ int main(int argc, char** argv)
               break;
             }
           }
+        if (!std::isnan(e.lead_s[0]))
+          for (const Snapshot& p : past)
+            if (p.t_s <= now_s - e.lead_s[0] + 1e-6 && p.t_s >= now_s - e.lead_s[0] - 0.5 - 1e-6)
+              e.known |= p.known[static_cast<size_t>(nearest)];
         if (!quiet)
         {
           std::printf("%-30s t %6.2f person %d%s v %+.2f in range %4.1f s  escape from:", e.run.c_str(), e.t_s,
@@ -312,7 +350,8 @@ int main(int argc, char** argv)
           for (int k = 0; k < 2; ++k)
             if (std::isnan(e.lead_s[k])) std::printf(" %s none", envs[k].name);
             else std::printf(" %s %.2f s", envs[k].name, e.lead_s[k]);
-          std::printf("\n");
+          std::printf("  knew %c%c%c\n", e.known & SEEN ? 'H' : '-', e.known & ARRIVED ? 'A' : '-',
+                      e.known & TRACKED ? 'T' : '-');
           std::fflush(stdout);
         }
         events.push_back(e);
@@ -334,5 +373,13 @@ int main(int argc, char** argv)
     std::printf(" %6ld\n", std::count_if(events.begin(), events.end(),
                                          [&](const Event& e) { return std::isnan(e.lead_s[k]); }));
   }
+  auto avoidable = [&](char bit) {
+    return std::count_if(events.begin(), events.end(),
+                         [&](const Event& e) { return !std::isnan(e.lead_s[0]) && (e.known & bit); });
+  };
+  std::printf("avoidable in the controller's envelope: %ld; in the 0.5 s up to that lead the person was in a HUMAN "
+              "zone %ld, by an arrived echo %ld, tracked %ld\n",
+              std::count_if(events.begin(), events.end(), [](const Event& e) { return !std::isnan(e.lead_s[0]); }),
+              avoidable(SEEN), avoidable(ARRIVED), avoidable(TRACKED));
   return 0;
 }
