@@ -100,6 +100,7 @@ struct Node
   double wheel_rad_s[2];
   World world;
   double gap_m;  // nearest person, now
+  int first;     // index of its first drive
 };
 
 struct Drive
@@ -163,10 +164,11 @@ int64_t key(const Node& n)
   return (((x * 4096 + y) * 128 + th) * 64 + l + 32) * 64 + r + 32;
 }
 
-/// True when some drive of @p env from @p from keeps clear for @p duration_s.
-bool escapes(const Snapshot& from, double duration_s, const Envelope& env, const Drive& d, size_t beam)
+/// Bit i set when some drive of @p env that begins with target i keeps
+/// clear from @p from for @p duration_s; 0 when none does.
+uint32_t escapes(const Snapshot& from, double duration_s, const Envelope& env, const Drive& d, size_t beam)
 {
-  std::vector<Node> layer{Node{from.pose, {from.wheel_rad_s[0], from.wheel_rad_s[1]}, from.world, 0.0}};
+  std::vector<Node> layer{Node{from.pose, {from.wheel_rad_s[0], from.wheel_rad_s[1]}, from.world, 0.0, -1}};
   const int choices = static_cast<int>(std::ceil(duration_s / CHOICE_S - 1e-9));
   std::vector<Node> next;
   std::unordered_set<int64_t> seen;
@@ -175,10 +177,11 @@ bool escapes(const Snapshot& from, double duration_s, const Envelope& env, const
     next.clear();
     seen.clear();
     for (const Node& n : layer)
-      for (const auto& target : env.targets)
+      for (size_t i = 0; i < env.targets.size(); ++i)
       {
         Node m = n;
-        if (advance(m, target, d) && seen.insert(key(m)).second) next.push_back(std::move(m));
+        if (c == 0) m.first = static_cast<int>(i);
+        if (advance(m, env.targets[i], d) && seen.insert(key(m)).second) next.push_back(std::move(m));
       }
     if (next.size() > beam)
     {
@@ -188,7 +191,9 @@ bool escapes(const Snapshot& from, double duration_s, const Envelope& env, const
     }
     layer.swap(next);
   }
-  return !layer.empty();
+  uint32_t firsts = 0;
+  for (const Node& n : layer) firsts |= 1u << n.first;
+  return firsts;
 }
 
 struct Event
@@ -201,6 +206,8 @@ struct Event
   double in_range_s;
   double lead_s[2];  // per envelope: shortest lead with an escape, NaN for none
   char known;        // SEEN | ARRIVED | TRACKED over the 0.5 s up to the controller's lead
+  uint32_t firsts;   // the controller's envelope: escapes begin with these drives (bits)
+  double v_m_s, omega_rad_s;  // the robot's at that lead
 };
 
 }  // namespace
@@ -276,10 +283,12 @@ int main(int argc, char** argv)
                     params.robot.radius_m};
   Envelope envs[2] = {{"controller", {}}, {"drive", {}}};
   const hfr::control::LimitParams& lim = params.vpf.limits;
+  std::vector<std::pair<double, double>> ctrl_cmds;  // (v, omega) of envs[0]'s targets
   for (double v : {0.0, 0.5, 1.0})
     for (double w : {-1.0, -0.5, 0.0, 0.5, 1.0})
     {
       const double vv = v * lim.max_speed_m_s, ww = w * lim.max_angular_speed_rad_s;
+      ctrl_cmds.emplace_back(vv, ww);
       const double half = 0.5 * ww * dc.wheel_separation_m;
       auto clamp = [&](double s) { return std::clamp(s, -dc.max_wheel_speed_rad_s, dc.max_wheel_speed_rad_s); };
       envs[0].targets.emplace_back(clamp((vv - half) / dc.wheel_radius_m), clamp((vv + half) / dc.wheel_radius_m));
@@ -324,7 +333,7 @@ int main(int argc, char** argv)
         contacts = sim.metrics().human_contacts;
         Event e{sc.name + ":" + std::to_string(sc.seed), now_s, nearest, sc.humans[static_cast<size_t>(nearest)].reactive,
                 sim.robot().linearSpeed(), now_s - far_since_s[static_cast<size_t>(nearest)],
-                {std::nan(""), std::nan("")}, 0};
+                {std::nan(""), std::nan("")}, 0, 0, 0.0, 0.0};
         for (int k = 0; k < 2; ++k)
           for (double lead : LEADS_S)
           {
@@ -333,9 +342,16 @@ int main(int argc, char** argv)
             for (const Snapshot& p : past)
               if (std::abs(p.t_s - (now_s - lead)) < std::abs(from->t_s - (now_s - lead))) from = &p;
             if (from->t_s > now_s - lead + 0.03) break;  // not that far into the run
-            if (escapes(*from, now_s + after_s - from->t_s, envs[k], drive, beam))
+            if (const uint32_t firsts = escapes(*from, now_s + after_s - from->t_s, envs[k], drive, beam))
             {
               e.lead_s[k] = now_s - from->t_s;
+              if (k == 0)
+              {
+                e.firsts = firsts;
+                const double r = drive.wheel_radius_m;
+                e.v_m_s = 0.5 * r * (from->wheel_rad_s[0] + from->wheel_rad_s[1]);
+                e.omega_rad_s = r * (from->wheel_rad_s[1] - from->wheel_rad_s[0]) / drive.separation_m;
+              }
               break;
             }
           }
@@ -350,8 +366,16 @@ int main(int argc, char** argv)
           for (int k = 0; k < 2; ++k)
             if (std::isnan(e.lead_s[k])) std::printf(" %s none", envs[k].name);
             else std::printf(" %s %.2f s", envs[k].name, e.lead_s[k]);
-          std::printf("  knew %c%c%c\n", e.known & SEEN ? 'H' : '-', e.known & ARRIVED ? 'A' : '-',
+          std::printf("  knew %c%c%c", e.known & SEEN ? 'H' : '-', e.known & ARRIVED ? 'A' : '-',
                       e.known & TRACKED ? 'T' : '-');
+          if (e.firsts)
+          {
+            // What the robot did at the controller's lead, and how the escapes begin (v/omega).
+            std::printf("  was %.2f/%+.2f, escapes begin", e.v_m_s, e.omega_rad_s);
+            for (size_t i = 0; i < ctrl_cmds.size(); ++i)
+              if (e.firsts >> i & 1u) std::printf(" %.2f/%+.2f", ctrl_cmds[i].first, ctrl_cmds[i].second);
+          }
+          std::printf("\n");
           std::fflush(stdout);
         }
         events.push_back(e);

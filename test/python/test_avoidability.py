@@ -14,7 +14,7 @@ import rosunit
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TOOL = sys.argv.pop(1) if len(sys.argv) > 1 and not sys.argv[1].startswith("--") else "hfr_avoidability"
-LINE = re.compile(r"^(\w+):\d+ .* escape from: controller (none|[\d.]+ s) drive (none|[\d.]+ s)  knew [H-][A-][T-]$")
+LINE = re.compile(r"^(\w+):\d+ .* escape from: controller (none|[\d.]+ s) drive (none|[\d.]+ s)  knew [H-][A-][T-](  was .*)?$")
 
 
 class Avoidability(unittest.TestCase):
