@@ -17,15 +17,18 @@
 // max/2, max: reversing included). A beam search over those (states merged
 // on a 3 cm / 5 deg / 1 rad/s grid, the beam cut to the ones farthest from
 // people) finds an escape or does not: "none" is "none found", a lower bound
-// on what is avoidable. Prints one line per contact with the shortest lead
-// that had an escape for each envelope and how long the person had been
-// within the sensors' 3 m, and what the stack knew of that person in the
-// 0.5 s up to the controller's lead: a HUMAN zone's echo within 0.5 m of
-// their body (H), one that arrived where the sonars saw free space and off
-// wall lines, as the tracker takes them (A), a confident track of
-// vpf/prediction within 0.5 m (T, prediction on only); then the counts. --walker-truth runs the
-// stack as hfr_run --walker-truth does (vpf/prediction given every person).
+// on what is avoidable. Prints one line per contact: the shortest lead that
+// had an escape for each envelope, how long the person had been within the
+// sensors' 3 m, what the stack knew of them in the 0.5 s up to the
+// controller's lead (a HUMAN zone's echo within 0.5 m of their body: H; one
+// that arrived where the sonars saw free space, off wall lines, as the
+// tracker takes them: A; a confident vpf/prediction track within 0.5 m,
+// prediction on only: T), the robot's v/omega then and the commands the
+// escapes begin with (drives that reach the same state are merged); then
+// the counts. Two contacts that begin in the same frame are one line.
+// --walker-truth runs the stack as hfr_run --walker-truth does.
 #include "human_friendly_robot/config/yaml_reader.h"
+#include "human_friendly_robot/control/vpf_terms.h"
 #include "human_friendly_robot/pipeline/inprocess.h"
 #include "human_friendly_robot/sim/simulator.h"
 
@@ -56,11 +59,12 @@ constexpr double STEP_S = 0.025;    // integration and check step
 constexpr double MARGIN_M = 0.035;
 constexpr double SENSOR_RANGE_M = 3.0;
 
-/// The world and the robot at one sensor frame.
-// What the stack knew of a person at a frame (bits).
+// What the stack knew of a person at a frame (bits), and how near their
+// body an echo must be to count (hfr_run --walker-truth=seen's rule) [m].
 constexpr char SEEN = 1, ARRIVED = 2, TRACKED = 4;
 constexpr double SEEN_M = 0.5;
 
+/// The world and the robot at one sensor frame.
 struct Snapshot
 {
   double t_s;
@@ -81,7 +85,7 @@ std::vector<char> knowledge(const hfr::sim::Simulator& sim, const hfr::pipeline:
     for (const hfr::ZoneReport& z : p.fusion().perception.zones)
     {
       if (z.decision != hfr::ZoneClass::HUMAN || !std::isfinite(z.range_m)) continue;
-      const Vec2 echo = sim.robotPose().toParent(z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad)));
+      const Vec2 echo = sim.robotPose().toParent(z.range_m * hfr::control::bearingUnit(z.bearing_rad));
       if ((echo - h.position_m).norm() - h.radius_m > SEEN_M) continue;
       known[i] |= SEEN;
       if (z.arrived && !z.planar) known[i] |= ARRIVED;
@@ -105,7 +109,7 @@ struct Node
 
 struct Drive
 {
-  double max_wheel_rad_s, max_wheel_accel_rad_s2, wheel_radius_m, separation_m, robot_radius_m;
+  double max_wheel_accel_rad_s2, wheel_radius_m, separation_m, robot_radius_m;
 };
 
 struct Envelope
@@ -117,7 +121,8 @@ struct Envelope
 double nearestHuman(const World& w, const Vec2& c, double robot_radius_m)
 {
   double g = std::numeric_limits<double>::infinity();
-  for (const hfr::sim::HumanState& h : w.humans()) g = std::min(g, (c - h.position_m).norm() - robot_radius_m - h.radius_m);
+  for (const hfr::sim::HumanState& h : w.humans())
+    g = std::min(g, (c - h.position_m).norm() - robot_radius_m - h.radius_m);
   return g;
 }
 
@@ -279,8 +284,7 @@ int main(int argc, char** argv)
   }
 
   const hfr::DriveConfig& dc = params.robot.drive;
-  const Drive drive{dc.max_wheel_speed_rad_s, dc.max_wheel_accel_rad_s2, dc.wheel_radius_m, dc.wheel_separation_m,
-                    params.robot.radius_m};
+  const Drive drive{dc.max_wheel_accel_rad_s2, dc.wheel_radius_m, dc.wheel_separation_m, params.robot.radius_m};
   Envelope envs[2] = {{"controller", {}}, {"drive", {}}};
   const hfr::control::LimitParams& lim = params.vpf.limits;
   std::vector<std::pair<double, double>> ctrl_cmds;  // (v, omega) of envs[0]'s targets
@@ -311,9 +315,10 @@ int main(int argc, char** argv)
       auto observer = [&](const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline& pipeline) {
         const double now_s = sim.timeS();
         const Pose2 pose = sim.robotPose();
-        past.push_back(Snapshot{now_s, pose,
-                                {sim.robot().wheelSpeed(hfr::sim::Wheel::LEFT), sim.robot().wheelSpeed(hfr::sim::Wheel::RIGHT)},
-                                sim.world(), knowledge(sim, pipeline, sc.robot_start)});
+        const double wheels[2] = {sim.robot().wheelSpeed(hfr::sim::Wheel::LEFT),
+                                  sim.robot().wheelSpeed(hfr::sim::Wheel::RIGHT)};
+        past.push_back(Snapshot{now_s, pose, {wheels[0], wheels[1]}, sim.world(),
+                                knowledge(sim, pipeline, sc.robot_start)});
         while (!past.empty() && past.front().t_s < now_s - MAX_LEAD_S - 1e-6) past.pop_front();
         const World& w = sim.world();
         int nearest = -1;
@@ -331,9 +336,9 @@ int main(int argc, char** argv)
         }
         if (sim.metrics().human_contacts <= contacts) return;
         contacts = sim.metrics().human_contacts;
-        Event e{sc.name + ":" + std::to_string(sc.seed), now_s, nearest, sc.humans[static_cast<size_t>(nearest)].reactive,
-                sim.robot().linearSpeed(), now_s - far_since_s[static_cast<size_t>(nearest)],
-                {std::nan(""), std::nan("")}, 0, 0, 0.0, 0.0};
+        const size_t who = static_cast<size_t>(nearest);
+        Event e{sc.name + ":" + std::to_string(sc.seed), now_s, nearest, sc.humans[who].reactive,
+                sim.robot().linearSpeed(), now_s - far_since_s[who], {std::nan(""), std::nan("")}, 0, 0, 0.0, 0.0};
         for (int k = 0; k < 2; ++k)
           for (double lead : LEADS_S)
           {
@@ -358,7 +363,7 @@ int main(int argc, char** argv)
         if (!std::isnan(e.lead_s[0]))
           for (const Snapshot& p : past)
             if (p.t_s <= now_s - e.lead_s[0] + 1e-6 && p.t_s >= now_s - e.lead_s[0] - 0.5 - 1e-6)
-              e.known |= p.known[static_cast<size_t>(nearest)];
+              e.known |= p.known[who];
         if (!quiet)
         {
           std::printf("%-30s t %6.2f person %d%s v %+.2f in range %4.1f s  escape from:", e.run.c_str(), e.t_s,
