@@ -604,6 +604,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
   const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;
   out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
+  // A dodge may be capped only as for objects (past_human_cap): waiting for
+  // the walker it dodges is what gets the robot walked into.
   SpeedCap dodge_cap = out.speed_cap;
   if (params_.prediction.enabled)
   {
