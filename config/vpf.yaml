@@ -60,6 +60,16 @@ vpf:
     reaction_time_s: 0.1
     zone: {radius_m: 1.6}
   governor:
+    # Only a person in the front zone (echoes on its sonar's axis, 0 deg)
+    # caps the forward speed, not one at +-45 deg: the robot drives on past
+    # people beside-ahead (the human terms steer it round them) instead of
+    # waiting for them, and people walking at it caught it waiting
+    # (hfr_avoidability: 72 of 98 contacts' escapes began by driving on).
+    # Twelve suites: human contacts 207 (163 runs) -> 183 (140), obstacle
+    # contacts 13 -> 13, time within 0.45 m 3.05 -> 2.79 % (lower on 10 of
+    # 12), success 0.988 -> 0.990; 20 seeds: the paper's scenario 16 -> 17,
+    # standing_person 16 -> 15 (docs/benchmark.md, "Eleventh round").
+    human_half_angle_rad: 0.4
     # The attraction may not pull toward a detected person faster than the
     # stopping model allows, so near people the human terms set the direction.
     shape_attraction: true
@@ -109,19 +119,11 @@ vpf:
   prediction:
     # Opt-in (control::PredictionParams): track the HUMAN echoes in odom and,
     # when the command would come within 0.35 m of where a walker will be in
-    # the next 3 s, take the nearest command that does not. Off: with the
-    # tracker's estimates suites 2024 / 99 measured success 0.988 / 0.988,
-    # human contacts 14 (7 runs) / 17 (13) against 12 (8) / 19 (9) off,
-    # time within 0.45 m 2.61 / 2.75 % against 2.70 / 3.24 %, crossing 19
-    # and the paper's scenario 15 of 20 seeds against 20 and 16: about even.
-    # With the simulator's people instead (hfr_run --walker-truth) 1 (1) /
-    # 2 (2), 1.69 / 1.84 %: the choice works, the estimates from sonars
-    # 45 deg apart are not yet good enough (docs/benchmark.md, "Eighth round").
+    # the next 3 s, take the nearest command that does not. Off: over six
+    # suites (seeds 2024, 99, 7, 11, 2025, 31337) with the tracker's
+    # estimates human contacts 104 (80 runs), 10 obstacle contacts, 2.87 %
+    # within 0.45 m, against 89 (67), 9, 2.79 % off. With the simulator's
+    # people instead (hfr_run --walker-truth) 7 (7), 3, 1.78 %: the choice
+    # works, the estimates from sonars 45 deg apart are not good enough
+    # (docs/benchmark.md, "Eighth round" and "Eleventh round").
     enabled: false
-    # Opt-in: a dodge is capped as if HUMAN zones were objects, not by the
-    # governor's human cap (a robot held still is walked into). Six suites
-    # with the simulator's people: human contacts 18 (15 runs) -> 9 (9),
-    # obstacle contacts 4 -> 4; with the tracker's estimates 98 (78) -> 103
-    # (83) and 8 -> 15 obstacle contacts, so it stays off with the
-    # prediction (docs/benchmark.md, "Eleventh round").
-    past_human_cap: false

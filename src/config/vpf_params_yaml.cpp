@@ -71,6 +71,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   g.get("slow_in_unknown", p.governor.slow_in_unknown);
   g.get("unknown_speed_m_s", p.governor.unknown_speed_m_s);
   g.get("unknown_half_angle_rad", p.governor.unknown_half_angle_rad);
+  g.get("human_half_angle_rad", p.governor.human_half_angle_rad);
   g.get("slow_in_unknown_near_human", p.governor.slow_in_unknown_near_human);
   g.get("shape_attraction", p.governor.shape_attraction);
   g.get("obstacle_stop", p.governor.obstacle_stop);
@@ -127,7 +128,6 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("min_static_clearance_m", q.min_static_clearance_m);
   w.get("speed_samples", q.speed_samples);
   w.get("turn_samples", q.turn_samples);
-  w.get("past_human_cap", q.past_human_cap);
   w.finish();
 
   r.finish();

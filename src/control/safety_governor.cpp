@@ -39,6 +39,7 @@ void capHuman(const GovernorParams& p, double range_m, double bearing_rad, doubl
   }
   const double c = std::cos(bearing_rad);
   if (c < MIN_APPROACH_COS) return;  // moving forward takes the robot away from it
+  if (std::fabs(wrapAngle(bearing_rad)) > p.human_half_angle_rad) return;  // passing them: the VPF's business
   const double v = maxApproachSpeed(p, range_m - robot_radius_m) / c;  // v cos(bearing) <= u
   if (v < cap.max_forward_m_s)
   {
@@ -75,6 +76,8 @@ std::vector<std::string> GovernorParams::validate() const
     e.push_back("unknown_speed_m_s must be >= 0 m/s");
   if (!(std::isfinite(unknown_half_angle_rad) && unknown_half_angle_rad > 0.0 && unknown_half_angle_rad <= PI))
     e.push_back("unknown_half_angle_rad must be in (0, pi]");
+  if (!(std::isfinite(human_half_angle_rad) && human_half_angle_rad > 0.0 && human_half_angle_rad <= 0.5 * PI))
+    e.push_back("human_half_angle_rad must be in (0, pi/2]");
   if (!(std::isfinite(obstacle_margin_m) && obstacle_margin_m >= 0.0)) e.push_back("obstacle_margin_m must be >= 0 m");
   if (!std::isfinite(slide_band_m)) e.push_back("slide_band_m must be finite (< 0 = off)");
   return e;

@@ -470,8 +470,8 @@ const Perception& VpfController::mirrored(const Perception& perception)
   return mirrored_;
 }
 
-void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, double max_forward_m_s,
-                                 VpfOutput& out, double& v, double& omega)
+void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v,
+                                 double& omega)
 {
   const PredictionParams& p = params_.prediction;
   PredictionScene& scene = walker_scene_;
@@ -498,7 +498,7 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   const double v0 = has_prev_ ? prev_v_m_s_ : state.v_m_s;
   const double omega0 = has_prev_ ? prev_omega_rad_s_ : state.omega_rad_s;
   const DodgeChoice d =
-      chooseCommand(p, params_.limits, robot_.radius_m, v0, omega0, v, omega, max_forward_m_s, scene);
+      chooseCommand(p, params_.limits, robot_.radius_m, v0, omega0, v, omega, out.speed_cap.max_forward_m_s, scene);
   out.predicted_clearance_m = d.clearance_m;
   out.dodging = d.changed;
   v = d.v_m_s;
@@ -604,19 +604,11 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
   const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;
   out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
-  // A dodge may be capped only as for objects (past_human_cap): waiting for
-  // the walker it dodges is what gets the robot walked into.
-  SpeedCap dodge_cap = out.speed_cap;
-  if (params_.prediction.enabled)
-  {
-    if (params_.prediction.past_human_cap)
-      dodge_cap = computeSpeedCap(governor, withoutHumans(perception), robot_.radius_m);
-    dodgeWalkers(state, perception, dodge_cap.max_forward_m_s, out, v, omega);
-  }
+  if (params_.prediction.enabled) dodgeWalkers(state, perception, out, v, omega);
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.
-  v = std::min(v, (out.dodging ? dodge_cap : out.speed_cap).max_forward_m_s);
+  v = std::min(v, out.speed_cap.max_forward_m_s);
   if (v < 0.0)
   {
     out.reverse_cap = computeSpeedCap(governor, mirrored(perception), robot_.radius_m);

@@ -12,6 +12,7 @@
 /// human's approach speed. The cap is the largest u that satisfies it.
 #pragma once
 
+#include "human_friendly_robot/common/geometry.h"
 #include "human_friendly_robot/common/perception.h"
 
 #include <cstdint>
@@ -37,6 +38,12 @@ struct GovernorParams
   /// a zone fusion cannot decide, driving forward or (when allowed) backing
   /// away. The stopping-distance caps stay.
   bool slow_in_unknown_near_human = true;
+  /// A HUMAN echo caps the forward speed only when it lies within +-this of
+  /// the heading [rad], in (0, pi/2]; pi/2 (the default): every one ahead
+  /// of the robot's side-to-side line. A person beside-ahead is passed, not
+  /// driven into, and the human terms steer round them; holding the robot
+  /// back for them is what let people walking at it catch it.
+  double human_half_angle_rad = 0.5 * PI;
   /// True: the attraction V_a (eq. 7) may not pull the robot toward a detected
   /// human faster than maxApproachSpeed(); its component along each HUMAN
   /// zone's bearing is cut to that cap before V_sum is formed, so near a person

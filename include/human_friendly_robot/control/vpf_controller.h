@@ -178,11 +178,8 @@ private:
   /// Removes V_sum's component toward every non-HUMAN echo inside the governor's slide band.
   void slideAlongObstacles(const Perception& perception, Vec2& v_sum) const;
   /// Replaces the target command (@p v, @p omega) by one clear of the
-  /// predicted walkers (PredictionParams), driving forward at most
-  /// @p max_forward_m_s (the governor's cap; PredictionParams::past_human_cap:
-  /// its cap with HUMAN zones taken as objects).
-  void dodgeWalkers(const RobotState& state, const Perception& perception, double max_forward_m_s, VpfOutput& out,
-                    double& v, double& omega);
+  /// predicted walkers (PredictionParams), within out.speed_cap.
+  void dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v, double& omega);
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

@@ -59,13 +59,6 @@ struct PredictionParams
   double min_static_clearance_m = 0.1;  ///< rim to any other echo, for a replacement command [m], >= 0
   int speed_samples = 5;           ///< candidate speeds from 0 to the limit, >= 2
   int turn_samples = 9;            ///< candidate yaw rates across the limits (odd keeps 0), >= 2
-  /// True: a dodge is capped as if every HUMAN zone were an object (the
-  /// governor's stopping distance with v_h = 0), not by its human cap:
-  /// standing still does not keep off a person who walks at the robot. The
-  /// dodge still keeps min_clearance_m from the walkers' predicted bodies
-  /// and min_static_clearance_m from every other echo. False: the human cap
-  /// holds dodges too.
-  bool past_human_cap = false;
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;

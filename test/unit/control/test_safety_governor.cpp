@@ -106,6 +106,30 @@ TEST(SafetyGovernor, CapsSpeedTowardADetectedHuman)
   EXPECT_EQ(computeSpeedCap(off, perception, 0.2).cause, SpeedLimitCause::NONE);
 }
 
+TEST(SafetyGovernor, HumanHalfAngleLeavesPeopleBesideAheadUncapped)
+{
+  GovernorParams p;
+  p.human_half_angle_rad = 0.4;
+  hfr::Perception perception = eightZones();
+  perception.zones[1].decision = hfr::ZoneClass::HUMAN;  // 45 deg, 0.1 m from the rim: passed, not capped
+  perception.zones[1].range_m = 0.3;
+  EXPECT_EQ(computeSpeedCap(p, perception, 0.2).cause, SpeedLimitCause::NONE);
+  EXPECT_EQ(computeSpeedCap(GovernorParams(), perception, 0.2).cause, SpeedLimitCause::HUMAN_SEPARATION);
+  perception.zones[0].decision = hfr::ZoneClass::HUMAN;  // straight ahead at 1.0 m clearance: capped as before
+  perception.zones[0].range_m = 1.2;
+  const SpeedCap cap = computeSpeedCap(p, perception, 0.2);
+  EXPECT_EQ(cap.cause, SpeedLimitCause::HUMAN_SEPARATION);
+  EXPECT_NEAR(cap.max_forward_m_s, 0.367191535974013, EQ_TOL);
+  // Without zones the nearest human is held to the same angle.
+  hfr::Perception bare;
+  bare.trusted = true;
+  bare.nearest_human = hfr::Nearest{true, 0.3, PI / 4.0};
+  EXPECT_EQ(computeSpeedCap(p, bare, 0.2).cause, SpeedLimitCause::NONE);
+  // A human we cannot place still stops the robot.
+  bare.nearest_human.bearing_rad = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(computeSpeedCap(p, bare, 0.2).max_forward_m_s, 0.0);
+}
+
 TEST(SafetyGovernor, UsesNearestHumanWithoutZones)
 {
   hfr::Perception perception;
@@ -145,7 +169,8 @@ TEST(SafetyGovernor, ParamsValidateEveryProblem)
   p.margin_m = -1.0;
   p.unknown_half_angle_rad = 0.0;
   p.slide_band_m = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(p.validate().size(), 4u);
+  p.human_half_angle_rad = 2.0;  // beyond pi/2: behind the robot's side-to-side line
+  EXPECT_EQ(p.validate().size(), 5u);
   p = GovernorParams();
   p.slide_band_m = -1.0;  // off
   EXPECT_TRUE(p.validate().empty());

@@ -877,33 +877,6 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
   EXPECT_TRUE(on.v_m_s != off.v_m_s || on.omega_rad_s != off.omega_rad_s);
 }
 
-TEST(VpfController, PastHumanCapLetsADodgeDriveAwayFromAWalkerTheGovernorWouldWaitFor)
-{
-  // A person stands 0.3 m from the rim at +80 deg: the governor's human cap
-  // holds the robot to a few cm/s. A walker 1.4 m behind comes on at
-  // 0.8 m/s. Held by the cap the dodge is caught; taking the person's zone
-  // as an object for the dodge's cap lets it drive on, away from the walker.
-  const std::vector<WalkerTrack> walker{WalkerTrack{Vec2(-1.4, 0.0), Vec2(0.8, 0.0), -INF, INF}};
-  auto command = [&](bool past_human_cap) {
-    VpfParams params;
-    params.prediction.enabled = true;
-    params.prediction.past_human_cap = past_human_cap;
-    VpfController c(params, robot());
-    c.overrideWalkers(walker);
-    hfr::Perception p = eightZones(0.0);
-    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.3, 80.0 * PI / 180.0);
-    return c.step(at(0.0, 0.0, 0.0, 0.0, 0.3, 0.0), Vec2(6.0, 0.0), p, 0.0);
-  };
-  const VpfOutput held = command(false), free = command(true);
-  EXPECT_EQ(held.speed_cap.cause, SpeedLimitCause::HUMAN_SEPARATION);
-  EXPECT_LT(held.speed_cap.max_forward_m_s, 0.05);
-  EXPECT_LE(held.v_m_s, held.speed_cap.max_forward_m_s);
-  EXPECT_TRUE(free.dodging);
-  EXPECT_GT(free.v_m_s, 0.25);
-  EXPECT_GT(free.predicted_clearance_m, held.predicted_clearance_m);
-  EXPECT_EQ(free.speed_cap.cause, SpeedLimitCause::HUMAN_SEPARATION);  // still reported
-}
-
 TEST(VpfController, PredictionParamsAreValidated)
 {
   VpfParams params;

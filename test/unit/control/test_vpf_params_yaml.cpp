@@ -29,11 +29,11 @@ vpf:
           human_pass_gain: 2.0, human_pass_half_angle_rad: 0.5}
   human_zone: {zone: {radius_m: 0.35}}
   limits: {max_speed_m_s: 0.4}
-  governor: {enabled: false, human_speed_m_s: 2.0, slide_band_m: 0.2}
+  governor: {enabled: false, human_speed_m_s: 2.0, slide_band_m: 0.2, human_half_angle_rad: 0.5}
   stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3}
-  prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7, past_human_cap: true}
+  prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -50,6 +50,7 @@ robot: {radius_m: 0.2}
   EXPECT_FALSE(p.governor.enabled);
   EXPECT_NEAR(p.governor.human_speed_m_s, 2.0, EQ_TOL);
   EXPECT_NEAR(p.governor.slide_band_m, 0.2, EQ_TOL);
+  EXPECT_NEAR(p.governor.human_half_angle_rad, 0.5, EQ_TOL);
   EXPECT_EQ(p.stuck.oscillation_flips, 8);
   EXPECT_FALSE(p.stuck.escape_enabled);
   EXPECT_NEAR(p.stuck.follow_jump_m, 0.4, EQ_TOL);
@@ -62,7 +63,6 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.prediction.min_clearance_m, 0.3, EQ_TOL);
   EXPECT_NEAR(p.prediction.body_radius_m, 0.2, EQ_TOL);
   EXPECT_EQ(p.prediction.turn_samples, 7);
-  EXPECT_TRUE(p.prediction.past_human_cap);
   EXPECT_NEAR(p.prediction.gate_m, 0.6, EQ_TOL);  // default kept
 }
 
