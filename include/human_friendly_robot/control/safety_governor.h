@@ -1,7 +1,8 @@
 /// @file safety_governor.h
-/// Speed-and-separation monitoring (beyond the paper): the speed toward any
-/// detected human is capped so that the robot can stop before contact while
-/// the human keeps approaching, and the robot slows where zones are UNKNOWN.
+/// Speed-and-separation monitoring (beyond the paper): the speed toward a
+/// detected human ahead (GovernorParams::human_half_angle_rad) is capped so
+/// that the robot can stop before contact while the human keeps
+/// approaching, and the robot slows where zones are UNKNOWN.
 ///
 /// The stopping model follows ISO/TS 15066 speed and separation monitoring
 /// with ISO 13855's human approach speed: for a robot approaching at u [m/s]
