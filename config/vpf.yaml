@@ -51,6 +51,15 @@ vpf:
     # Opt-in, beyond the paper: back away (up to this speed) from a person
     # walking at the robot instead of turning on the spot first (0 = forward only).
     max_reverse_speed_m_s: 0.0
+    # V_sum behind on a person's side (they are walking at the robot): turn
+    # the long way round instead of sweeping the front (and the turn's first
+    # metres) across them; the direction holds while V_sum stays behind, and
+    # HUMAN echoes on a wall line do not choose it. Twelve suites: human
+    # contacts 183 (140 runs) -> 158 (131), obstacle contacts 13 -> 8, time
+    # within 0.45 m 2.79 -> 2.74 %, success 0.990 -> 0.993; 20 seeds: the
+    # paper's scenario 17 -> 17, standing_person 15 -> 16
+    # (docs/benchmark.md, "Twelfth round").
+    turn_away_from_human: true
   human_zone:
     human_active_radius_m: 0.4    # r_h, eq. 2
     # Eq. 3-5 with a walking person (0.8 m/s, the fastest in our scenarios)

@@ -53,6 +53,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   YamlReader l = r.child("limits");
   l.get("max_speed_m_s", p.limits.max_speed_m_s);
   l.get("max_reverse_speed_m_s", p.limits.max_reverse_speed_m_s);
+  l.get("turn_away_from_human", p.limits.turn_away_from_human);
   l.get("max_accel_m_s2", p.limits.max_accel_m_s2);
   l.get("max_decel_m_s2", p.limits.max_decel_m_s2);
   l.get("max_angular_speed_rad_s", p.limits.max_angular_speed_rad_s);

@@ -18,6 +18,9 @@ constexpr double MIN_DIRECTION_M_S = 1e-9;
 constexpr size_t MAX_DETECTIONS = 16;
 // V_sum more than 120 deg off the heading: back up (LimitParams::max_reverse_speed_m_s).
 constexpr double REVERSE_COS = -0.5;
+// A committed turn (LimitParams::turn_away_from_human) longer than this is
+// dropped for the shorter one [rad].
+constexpr double MAX_COMMITTED_TURN_RAD = 1.5 * PI;
 // Lateral crowd preference below this [-] leaves the V_roth side to the goal.
 constexpr double MIN_CROWD_PREFERENCE = 1e-6;
 
@@ -110,6 +113,7 @@ void VpfController::reset()
   human_side_.reset();
   escapes_used_ = 0;
   escape_side_ = 0;
+  turn_side_ = 0;
   escape_until_s_ = -INF;
   walkers_.reset();
 }
@@ -121,9 +125,11 @@ VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason
   out.status = status;
   out.reason = reason;
   // A stop restarts the ramp from zero and pauses stuck detection (standing
-  // still while stopped is not a local minimum) and any escape.
+  // still while stopped is not a local minimum), any escape and the turn's
+  // committed direction.
   was_moving_ = false;
   escape_until_s_ = -INF;
+  turn_side_ = 0;
   prev_v_m_s_ = 0.0;
   prev_omega_rad_s_ = 0.0;
   has_prev_ = std::isfinite(now_s);
@@ -505,6 +511,36 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   omega = d.omega_rad_s;
 }
 
+double VpfController::turnBehind(double turn_rad, const Perception& perception)
+{
+  if (turn_side_ == 0)
+  {
+    // The nearest person in A0 not on a wall line: walls next to a person
+    // are decided HUMAN too, and turning away from them turned the robot
+    // toward the people.
+    double nearest_m = INF, bearing_rad = 0.0;
+    for (const ZoneReport& z : perception.zones)
+    {
+      if (z.decision != ZoneClass::HUMAN || !(z.range_m < INF) || z.planar) continue;
+      const double clearance_m = z.range_m - robot_.radius_m;
+      if (clearance_m >= nearest_m || !params_.human_zone.zone.contains(clearance_m, z.bearing_rad)) continue;
+      nearest_m = clearance_m;
+      bearing_rad = z.bearing_rad;
+    }
+    if (!(nearest_m < INF)) return turn_rad;
+    // The short turn sweeps the front (bearing 0) through the person when
+    // their bearing lies between 0 and the turn, on the same side.
+    const bool sweeps = turn_rad * bearing_rad > 0.0 && std::fabs(bearing_rad) < std::fabs(turn_rad);
+    turn_side_ = (turn_rad > 0.0) != sweeps ? 1 : -1;
+  }
+  // Keep the chosen direction while V_sum stays behind: the nearest echo and
+  // the wall-line test change from frame to frame.
+  const double committed = (turn_side_ > 0) == (turn_rad > 0.0) ? turn_rad : turn_rad + turn_side_ * 2.0 * PI;
+  if (std::fabs(committed) <= MAX_COMMITTED_TURN_RAD) return committed;
+  turn_side_ = 0;
+  return turn_rad;
+}
+
 VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
                               double now_s)
 {
@@ -599,7 +635,11 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   const double v_rev = params_.limits.max_reverse_speed_m_s;
   const bool reverse = v_rev > 0.0 && c < REVERSE_COS;
   double v = c > 0.0 ? std::min(speed * c, v_mr) : (reverse ? std::max(speed * c, -v_rev) : 0.0);
-  const double turn = reverse ? wrapAngle(heading - PI) : heading;
+  double turn = reverse ? wrapAngle(heading - PI) : heading;
+  if (params_.limits.turn_away_from_human && !reverse && human.valid && c < 0.0)
+    turn = turnBehind(turn, perception);
+  else
+    turn_side_ = 0;
   double omega = speed > MIN_DIRECTION_M_S ? params_.limits.heading_gain_1_s * turn : 0.0;
   // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
   const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;

@@ -7,7 +7,8 @@
 # Measured 2026-12-12, standing_person, two_humans_one_wall and u_trap 2026-12-17.
 # u_trap after the escape followed one boundary (control/boundary_follower.h),
 # u_trap and two_humans_one_wall again with governor/slide_band_m,
-# standing_person and two_humans_one_wall again with governor/human_half_angle_rad.
+# standing_person and two_humans_one_wall again with governor/human_half_angle_rad,
+# standing_person again with limits/turn_away_from_human.
 seeds: 20
 min_passed:
   command_loss: 20
@@ -18,6 +19,6 @@ min_passed:
   person_stops_in_path: 20 # 0 without fusion's still-person memory
   pir_miss: 20
   sensor_dropout: 20
-  standing_person: 15     # 0 before vpf/compact_object (a person who never moved is an object to sonar and PIR); 16 before governor/human_half_angle_rad (seed 23 0.37 -> 0.20 m); the others at 0.05-0.22 m
-  two_humans_one_wall: 17 # the paper's scenario (16 before governor/human_half_angle_rad, 15 before governor/slide_band_m, 16 before the pir.* rules, 14 before vpf/compact_object)
+  standing_person: 16     # 0 before vpf/compact_object (a person who never moved is an object to sonar and PIR); 15 before limits/turn_away_from_human, 16 before governor/human_half_angle_rad (seed 23 0.37 -> 0.20 m); the others at 0.05-0.22 m
+  two_humans_one_wall: 17 # the paper's scenario (17 with limits/turn_away_from_human at other seeds: 9, 12, 16 fail; 16 before governor/human_half_angle_rad, 15 before governor/slide_band_m, 16 before the pir.* rules, 14 before vpf/compact_object)
   u_trap: 19              # 7 when the escape followed each frame's nearest echo (round the room, seeds flipping both ways); 20 before governor/slide_band_m (seed 17 touches the wall)

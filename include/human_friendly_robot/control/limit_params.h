@@ -22,6 +22,11 @@ struct LimitParams
   /// 500-scenario suite 0.5 m/s gave 51 human contacts in 35 runs against 60
   /// in 39: within the spread of nearby settings (about +-10), so it stays off.
   double max_reverse_speed_m_s = 0.0;
+  /// Beyond the paper: when V_sum points behind (more than 90 deg off the
+  /// heading) and the shorter turn toward it would sweep the heading through
+  /// the bearing of the nearest person in A0, turn the long way round instead
+  /// of turning the robot's front across that person.
+  bool turn_away_from_human = false;
   double max_accel_m_s2 = 1.0;           ///< |dv/dt| while speeding up [m/s^2] (a_mry of eq. 4)
   double max_decel_m_s2 = 1.0;           ///< |dv/dt| while slowing down [m/s^2]
   double max_angular_speed_rad_s = 1.5;  ///< |omega| cap [rad/s]

@@ -145,6 +145,11 @@ private:
   };
 
   VpfOutput stop(VpfOutput out, NavStatus status, StopReason reason, double now_s);
+  /// The heading error to turn through while V_sum points behind: @p turn_rad,
+  /// or the other way round when the shorter turn sweeps the front through
+  /// the nearest person (LimitParams::turn_away_from_human); kept while V_sum
+  /// stays behind.
+  double turnBehind(double turn_rad, const Perception& perception);
   /// The step after every refusal check passed: goal tolerance, eq. 11, limits.
   VpfOutput move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
                  double now_s);
@@ -204,6 +209,7 @@ private:
   StuckDetector stuck_detector_;
   int escapes_used_ = 0;
   int escape_side_ = 0;
+  int turn_side_ = 0;  ///< turnBehind(): +1 counter-clockwise, -1 clockwise, 0 not chosen
   double escape_until_s_ = -std::numeric_limits<double>::infinity();
   /// Leave distance of the running escape: the best d_goal of the stuck
   /// window it began in, less min_progress_m [m].

@@ -566,6 +566,50 @@ TEST(VpfController, BacksAwayFromAPersonAheadOnlyWhenReversingIsAllowed)
   EXPECT_GT(out.omega_rad_s * hfr::wrapAngle(heading - PI), 0.0);
 }
 
+TEST(VpfController, TurnsTheLongWayRoundRatherThanAcrossAPerson)
+{
+  // A person ahead-left in A0 and a goal behind-left: V_sum points behind on
+  // the person's side, so the shorter (counter-clockwise) turn sweeps the
+  // front through them.
+  const Vec2 goal(-4.0, 3.0);
+  hfr::Perception p = eightZones(0.0);
+  put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.8, PI / 4.0);
+  const RobotState s = at(0.0, 0.0, 0.0, 0.0);
+
+  VpfParams shortest;
+  shortest.human_zone.zone.radius_m = 1.6;  // A0 as config/vpf.yaml sets it
+  VpfController a(shortest, robot());
+  const VpfOutput plain = a.step(s, goal, p, 0.0);
+  ASSERT_EQ(plain.vpf_case, VpfCase::HUMAN);
+  const double heading = std::atan2(plain.terms.v_sum.y(), plain.terms.v_sum.x());
+  ASSERT_GT(heading, PI / 2.0);  // behind-left, beyond the person's bearing
+  EXPECT_NEAR(plain.v_m_s, 0.0, CMD_TOL);
+  EXPECT_GT(plain.omega_rad_s, 0.0);
+
+  VpfParams away = shortest;
+  away.limits.turn_away_from_human = true;
+  VpfController b(away, robot());
+  EXPECT_LT(b.step(s, goal, p, 0.0).omega_rad_s, 0.0);
+  // The direction is kept while V_sum stays behind, even once the echo that
+  // chose it reads as a wall...
+  hfr::Perception wall = p;
+  wall.stamp_s = DT_S;
+  for (hfr::ZoneReport& z : wall.zones) z.planar = z.decision == hfr::ZoneClass::HUMAN;
+  RobotState s1 = s;
+  s1.stamp_s = DT_S;
+  EXPECT_LT(b.step(s1, goal, wall, DT_S).omega_rad_s, 0.0);
+  // ...while a HUMAN echo on a wall line alone does not choose the long way.
+  VpfController c(away, robot());
+  EXPECT_GT(c.step(s, goal, wall, 0.0).omega_rad_s, 0.0);
+  // With the person on the other side the short turn is kept.
+  hfr::Perception right = eightZones(0.0);
+  put(right, hfr::ZoneClass::HUMAN, robot().radius_m + 0.8, -PI / 4.0);
+  VpfController d(away, robot());
+  VpfController e(shortest, robot());
+  const double omega_away = d.step(s, goal, right, 0.0).omega_rad_s;
+  EXPECT_NEAR(omega_away, e.step(s, goal, right, 0.0).omega_rad_s, CMD_TOL);
+}
+
 TEST(VpfController, BackingUpIsCappedByWhatIsBehind)
 {
   VpfParams reverse;
