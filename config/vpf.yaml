@@ -130,9 +130,9 @@ vpf:
     # when the command would come within 0.35 m of where a walker will be in
     # the next 3 s, take the nearest command that does not. Off: over six
     # suites (seeds 2024, 99, 7, 11, 2025, 31337) with the tracker's
-    # estimates human contacts 104 (80 runs), 10 obstacle contacts, 2.87 %
-    # within 0.45 m, against 89 (67), 9, 2.79 % off. With the simulator's
-    # people instead (hfr_run --walker-truth) 7 (7), 3, 1.78 %: the choice
+    # estimates human contacts 88 (72 runs), 10 obstacle contacts, 2.81 %
+    # within 0.45 m, against 78 (66), 3, 2.62 % off. With the simulator's
+    # people instead (hfr_run --walker-truth) 11 (9), 2, 1.64 %: the choice
     # works, the estimates from sonars 45 deg apart are not good enough
-    # (docs/benchmark.md, "Eighth round" and "Eleventh round").
+    # (docs/benchmark.md, "Eighth round", "Eleventh round", "Twelfth round").
     enabled: false
