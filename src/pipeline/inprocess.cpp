@@ -16,8 +16,7 @@ namespace hfr::pipeline {
 namespace {
 
 constexpr double INF = std::numeric_limits<double>::infinity();
-// SEEN / TRACKABLE: an echo this near a body's rim saw that person [m]. The
-// echo is on its zone's sonar axis, the person anywhere across the cone.
+// echoNearPerson(): an echo this near a body's rim saw that person [m].
 constexpr double SEEN_M = 0.5;
 
 /// The simulator's people as the VPF's walkers (PipelineParams::walker_truth).
@@ -59,10 +58,9 @@ private:
   {
     for (const ZoneReport& z : seen.zones)
     {
-      if (z.decision != ZoneClass::HUMAN || !std::isfinite(z.range_m)) continue;
+      if (z.decision != ZoneClass::HUMAN) continue;
       if (truth_.source == WalkerTruth::Source::TRACKABLE && (!z.arrived || z.planar)) continue;
-      const Vec2 echo = sim.robotPose().toParent(z.range_m * control::bearingUnit(z.bearing_rad));
-      if ((echo - h.position_m).norm() - h.radius_m <= SEEN_M) return true;
+      if (echoNearPerson(z, sim.robotPose(), h)) return true;
     }
     return false;
   }
@@ -74,6 +72,13 @@ private:
 };
 
 }  // namespace
+
+bool echoNearPerson(const ZoneReport& zone, const Pose2& robot_pose, const sim::HumanState& person)
+{
+  if (!std::isfinite(zone.range_m)) return false;
+  const Vec2 echo = robot_pose.toParent(zone.range_m * control::bearingUnit(zone.bearing_rad));
+  return (echo - person.position_m).norm() - person.radius_m <= SEEN_M;
+}
 
 PipelineParams loadPipelineParams(const std::string& dir)
 {

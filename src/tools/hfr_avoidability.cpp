@@ -59,10 +59,11 @@ constexpr double STEP_S = 0.025;    // integration and check step
 constexpr double MARGIN_M = 0.035;
 constexpr double SENSOR_RANGE_M = 3.0;
 
-// What the stack knew of a person at a frame (bits), and how near their
-// body an echo must be to count (hfr_run --walker-truth=seen's rule) [m].
+// What the stack knew of a person at a frame (bits): a HUMAN zone's echo
+// near them (hfr::pipeline::echoNearPerson()), one that arrived, a confident
+// track near them (the same distance).
 constexpr char SEEN = 1, ARRIVED = 2, TRACKED = 4;
-constexpr double SEEN_M = 0.5;
+constexpr double TRACK_NEAR_M = 0.5;
 
 /// The world and the robot at one sensor frame.
 struct Snapshot
@@ -84,15 +85,14 @@ std::vector<char> knowledge(const hfr::sim::Simulator& sim, const hfr::pipeline:
     const hfr::sim::HumanState& h = humans[i];
     for (const hfr::ZoneReport& z : p.fusion().perception.zones)
     {
-      if (z.decision != hfr::ZoneClass::HUMAN || !std::isfinite(z.range_m)) continue;
-      const Vec2 echo = sim.robotPose().toParent(z.range_m * hfr::control::bearingUnit(z.bearing_rad));
-      if ((echo - h.position_m).norm() - h.radius_m > SEEN_M) continue;
+      if (z.decision != hfr::ZoneClass::HUMAN || !hfr::pipeline::echoNearPerson(z, sim.robotPose(), h)) continue;
       known[i] |= SEEN;
       if (z.arrived && !z.planar) known[i] |= ARRIVED;
     }
     const hfr::control::WalkerTracker& tracker = p.vpf().walkers();
     for (const hfr::control::WalkerTrack& t : tracker.tracks())
-      if (tracker.confident(t) && (odom_origin.toParent(t.position_m) - h.position_m).norm() - h.radius_m <= SEEN_M)
+      if (tracker.confident(t) &&
+          (odom_origin.toParent(t.position_m) - h.position_m).norm() - h.radius_m <= TRACK_NEAR_M)
         known[i] |= TRACKED;
   }
   return known;

@@ -13,6 +13,7 @@
 
 namespace hfr::sim {
 class Simulator;
+struct HumanState;
 }
 
 namespace hfr::pipeline {
@@ -31,16 +32,22 @@ struct SingleSensorDetection
   sim::DetectionCounts sonar_only;
 };
 
-/// Runs @p scenario to its end (goal or duration) with @p params. The goal is
-/// given in odom (the start pose). Detection counts compare every zone's
-/// decision with the ground truth; latency is absent (no transport).
-/// @param single  if not null: also scores the single-sensor detectors
-/// @throws std::invalid_argument on invalid params or scenario.
 /// The same config files the nodelets load (robot.yaml, fusion.yaml, vpf.yaml
 /// and bridge.yaml in @p config_dir), through the same loaders.
 /// @throws config::ConfigError on a missing file or a bad key.
 PipelineParams loadPipelineParams(const std::string& config_dir);
 
+/// Whether @p zone's echo saw @p person: it lies within 0.5 m of their body's
+/// rim (the echo is put on the zone's sonar axis, the person may be anywhere
+/// across the cone), whatever the zone's decision. The rule of
+/// WalkerTruth::Source::SEEN and of hfr_avoidability's "knew".
+bool echoNearPerson(const ZoneReport& zone, const Pose2& robot_pose, const sim::HumanState& person);
+
+/// Runs @p scenario to its end (goal or duration) with @p params. The goal is
+/// given in odom (the start pose). Detection counts compare every zone's
+/// decision with the ground truth; latency is absent (no transport).
+/// @param single  if not null: also scores the single-sensor detectors
+/// @throws std::invalid_argument on invalid params or scenario.
 sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams& params,
                             const FrameObserver& observer = {}, SingleSensorDetection* single = nullptr);
 
