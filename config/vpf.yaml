@@ -39,14 +39,17 @@ vpf:
     # head_on_corridor 0 (was 8): see docs/benchmark.md.
     human_rotation_ahead_only: true
     # V_roth also for the nearest person ahead (+-0.6 rad) beyond A0, up to
-    # 2.8 m clearance (the PIRs' 3 m): a person walking at the robot is
-    # 1.5 m away when A0 begins, too late for a differential drive to turn
-    # and get out of their way. With fusion's temporal.echo_hold_s, suites
-    # 2024 / 99: success 0.986 / 0.980 -> 0.988 / 0.984, human contacts
-    # 24 (19 runs) / 30 (17) -> 20 (13) / 23 (16), obstacle contacts 1 / 1
-    # -> 0 / 0, time within 0.45 m 4.61 / 3.87 % -> 3.37 / 4.01 %; the
-    # paper's scenario 18 -> 16 of 20 seeds (docs/benchmark.md).
-    human_pass_range_m: 2.8
+    # this clearance: a person walking at the robot is 1.5 m away when A0
+    # begins, too late for a differential drive to turn and get out of their
+    # way. With fusion's temporal.echo_hold_s, suites 2024 / 99: success
+    # 0.986 / 0.980 -> 0.988 / 0.984, human contacts 24 (19 runs) / 30 (17)
+    # -> 20 (13) / 23 (16), time within 0.45 m 4.61 / 3.87 % -> 3.37 /
+    # 4.01 % (at 2.8 m, the PIRs' 3 m). 2.2 m since limits/
+    # turn_away_from_human: twelve suites 2.74 -> 2.59 % within 0.45 m
+    # (lower on 9 of 12), human contacts 158 -> 153; 2.0 m lost
+    # head_on_corridor a seed, 1.6 m all of them (docs/benchmark.md,
+    # "Twelfth round").
+    human_pass_range_m: 2.2
   limits:
     # Opt-in, beyond the paper: back away (up to this speed) from a person
     # walking at the robot instead of turning on the spot first (0 = forward only).
