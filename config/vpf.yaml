@@ -133,9 +133,9 @@ vpf:
     # when the command would come within 0.35 m of where a walker will be in
     # the next 3 s, take the nearest command that does not. Off: over six
     # suites (seeds 2024, 99, 7, 11, 2025, 31337) with the tracker's
-    # estimates human contacts 88 (72 runs), 10 obstacle contacts, 2.81 %
-    # within 0.45 m, against 78 (66), 3, 2.62 % off. With the simulator's
-    # people instead (hfr_run --walker-truth) 11 (9), 2, 1.64 %: the choice
+    # estimates human contacts 90 (71 runs), 13 obstacle contacts, 2.64 %
+    # within 0.45 m, against 77 (62), 4, 2.42 % off. With the simulator's
+    # people instead (hfr_run --walker-truth) 12 (12), 4, 1.74 %: the choice
     # works, the estimates from sonars 45 deg apart are not good enough
     # (docs/benchmark.md, "Eighth round", "Eleventh round", "Twelfth round").
     enabled: false
