@@ -137,7 +137,8 @@ VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason
   return out;
 }
 
-void VpfController::findDetections(const Perception& perception, Detection& human, Detection& obstacle)
+void VpfController::findDetections(const Perception& perception, Detection& human, Detection& obstacle,
+                                   Detection& off_wall_human)
 {
   humans_.clear();
   const FieldParams& f = params_.field;
@@ -158,12 +159,13 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
   const ZoneShape& a1 = params_.field.obstacle_zone;  // A1
   const double r = robot_.radius_m;
 
-  auto consider = [&](ZoneClass decision, double range_m, double bearing_rad) {
+  auto consider = [&](ZoneClass decision, double range_m, double bearing_rad, bool planar) {
     if (!(range_m < INF)) return;  // no echo
     const double clearance = range_m - r;  // d_obs of eq. 8-10: from the robot's rim
     if (decision == ZoneClass::HUMAN && a0.contains(clearance, bearing_rad))
     {
       if (clearance < human.clearance_m) human = Detection{true, clearance, bearing_rad};
+      if (!planar && clearance < off_wall_human.clearance_m) off_wall_human = Detection{true, clearance, bearing_rad};
       if (params_.field.sum_human_terms) addHuman(Detection{true, clearance, bearing_rad});
       return;
     }
@@ -176,12 +178,12 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
   if (perception.zones.empty())
   {
     if (perception.nearest_human.valid)
-      consider(ZoneClass::HUMAN, perception.nearest_human.range_m, perception.nearest_human.bearing_rad);
+      consider(ZoneClass::HUMAN, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, true);
     if (perception.nearest_obstacle.valid)
-      consider(ZoneClass::OBJECT, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad);
+      consider(ZoneClass::OBJECT, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad, true);
     return;
   }
-  for (const ZoneReport& z : perception.zones) consider(z.decision, z.range_m, z.bearing_rad);
+  for (const ZoneReport& z : perception.zones) consider(z.decision, z.range_m, z.bearing_rad, z.planar);
   std::sort(humans_.begin(), humans_.end(),
             [](const Detection& a, const Detection& b) { return a.clearance_m < b.clearance_m; });
 }
@@ -511,26 +513,15 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   omega = d.omega_rad_s;
 }
 
-double VpfController::turnBehind(double turn_rad, const Perception& perception)
+double VpfController::turnBehind(double turn_rad, const Detection& person)
 {
   if (turn_side_ == 0)
   {
-    // The nearest person in A0 not on a wall line: walls next to a person
-    // are decided HUMAN too, and turning away from them turned the robot
-    // toward the people.
-    double nearest_m = INF, bearing_rad = 0.0;
-    for (const ZoneReport& z : perception.zones)
-    {
-      if (z.decision != ZoneClass::HUMAN || !(z.range_m < INF) || z.planar) continue;
-      const double clearance_m = z.range_m - robot_.radius_m;
-      if (clearance_m >= nearest_m || !params_.human_zone.zone.contains(clearance_m, z.bearing_rad)) continue;
-      nearest_m = clearance_m;
-      bearing_rad = z.bearing_rad;
-    }
-    if (!(nearest_m < INF)) return turn_rad;
+    if (!person.valid) return turn_rad;
     // The short turn sweeps the front (bearing 0) through the person when
     // their bearing lies between 0 and the turn, on the same side.
-    const bool sweeps = turn_rad * bearing_rad > 0.0 && std::fabs(bearing_rad) < std::fabs(turn_rad);
+    const double b = person.bearing_rad;
+    const bool sweeps = turn_rad * b > 0.0 && std::fabs(b) < std::fabs(turn_rad);
     turn_side_ = (turn_rad > 0.0) != sweeps ? 1 : -1;
   }
   // Keep the chosen direction while V_sum stays behind: the nearest echo and
@@ -557,8 +548,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   goal_reached_ = false;
 
   // Eq. 11: which row applies.
-  Detection human, obstacle;
-  findDetections(perception, human, obstacle);
+  Detection human, obstacle, off_wall_human;
+  findDetections(perception, human, obstacle, off_wall_human);
   out.human_clearance_m = human.clearance_m;
   out.obstacle_clearance_m = obstacle.clearance_m;
   const FieldParams& f = params_.field;
@@ -637,7 +628,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   double v = c > 0.0 ? std::min(speed * c, v_mr) : (reverse ? std::max(speed * c, -v_rev) : 0.0);
   double turn = reverse ? wrapAngle(heading - PI) : heading;
   if (params_.limits.turn_away_from_human && !reverse && human.valid && c < 0.0)
-    turn = turnBehind(turn, perception);
+    turn = turnBehind(turn, off_wall_human);
   else
     turn_side_ = 0;
   double omega = speed > MIN_DIRECTION_M_S ? params_.limits.heading_gain_1_s * turn : 0.0;

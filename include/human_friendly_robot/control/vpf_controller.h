@@ -147,9 +147,9 @@ private:
   VpfOutput stop(VpfOutput out, NavStatus status, StopReason reason, double now_s);
   /// The heading error to turn through while V_sum points behind: @p turn_rad,
   /// or the other way round when the shorter turn sweeps the front through
-  /// the nearest person (LimitParams::turn_away_from_human); kept while V_sum
-  /// stays behind.
-  double turnBehind(double turn_rad, const Perception& perception);
+  /// @p person (LimitParams::turn_away_from_human); kept while V_sum stays
+  /// behind.
+  double turnBehind(double turn_rad, const Detection& person);
   /// The step after every refusal check passed: goal tolerance, eq. 11, limits.
   VpfOutput move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
                  double now_s);
@@ -171,7 +171,10 @@ private:
   const Perception& mirrored(const Perception& perception);
   /// Nearest human in A0 and nearest obstacle in A1; fills humans_ with the
   /// distinct humans in A0 (nearest first) when field.sum_human_terms.
-  void findDetections(const Perception& perception, Detection& human, Detection& obstacle);
+  /// @p off_wall_human: the nearest human in A0 whose echo is not on a wall
+  /// line (walls next to a person are decided HUMAN too), zones only.
+  void findDetections(const Perception& perception, Detection& human, Detection& obstacle,
+                      Detection& off_wall_human);
   int freerSide(const Perception& perception) const;
   /// The human case of eq. 11 (V_rephuman, V_roth) into @p terms.
   void humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception, double now_s,
