@@ -24,19 +24,20 @@ FreeSpaceMemory::FreeSpaceMemory(double cell_m, double half_size_m, double occup
   // ray a cell apart, nearest first. A sample's cell is free space when the
   // sample is that margin short of the echo.
   margin_m_ = 0.5 * std::sqrt(2.0) * cell_m_;
-  rays_.resize(sonars.size());
+  cones_.resize(sonars.size());
   for (std::size_t i = 0; i < sonars.size(); ++i)
   {
     const SonarConfig& s = sonars[i];
+    Cone& cone = cones_[i];
+    for (double d = cell_m_; d < s.max_range_m; d += cell_m_) cone.ranges_m.push_back(d);
     const double half_rad = std::max(0.0, 0.5 * s.fov_rad - std::asin(std::min(1.0, margin_m_ / s.max_range_m)));
     const int n = std::max(1, static_cast<int>(std::ceil(2.0 * half_rad * s.max_range_m / cell_m_)));
     for (int k = 0; k <= n; ++k)
     {
       const double a = s.yaw_rad - half_rad + 2.0 * half_rad * k / n;
-      std::vector<Sample> ray;
-      for (double d = cell_m_; d < s.max_range_m; d += cell_m_)
-        ray.push_back({d, Vec2(s.x_m + d * std::cos(a), s.y_m + d * std::sin(a))});
-      rays_[i].push_back(std::move(ray));
+      std::vector<Vec2> ray;
+      for (const double d : cone.ranges_m) ray.emplace_back(s.x_m + d * std::cos(a), s.y_m + d * std::sin(a));
+      cone.rays.push_back(std::move(ray));
     }
   }
 }
@@ -63,17 +64,23 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
     center_ = cell_m_ * (odom_pose.position() / cell_m_).array().round().matrix();
     clear();
   }
-  const std::size_t n = std::min(rays_.size(), readings.size());
-  // base_link -> grid cells, the trigonometry done once per frame.
+  const std::size_t n = std::min(cones_.size(), readings.size());
+  // base_link -> grid cells, the trigonometry done once per frame. Locals
+  // rather than members in the loops: the stores into the grids could alias them.
   const double inv = 1.0 / cell_m_;
   const double c = std::cos(odom_pose.yaw_rad) * inv, s = std::sin(odom_pose.yaw_rad) * inv;
   const double ox = (odom_pose.x_m - center_.x() + half_size_m_) * inv;
   const double oy = (odom_pose.y_m - center_.y() + half_size_m_) * inv;
+  const int side = side_;
+  const double side_d = side_;
   auto cellOf = [&](const Vec2& p) {
     const double fx = ox + c * p.x() - s * p.y(), fy = oy + s * p.x() + c * p.y();
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < side_ && fy < side_)) return -1;
-    return static_cast<int>(fy) * side_ + static_cast<int>(fx);
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < side_d && fy < side_d)) return -1;
+    return static_cast<int>(fy) * side + static_cast<int>(fx);
   };
+  double* const free_s = free_s_.data();
+  double* const occupied_s = occupied_s_.data();
+  const double occupied_since_s = stamp_s - occupied_hold_s_;
   // Every other sonar per frame (each cone at 10 Hz at the MCU's 20 Hz): the
   // memory is asked about seconds, and this halves its cost.
   parity_ ^= 1u;
@@ -82,13 +89,15 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
   {
     const SonarReading& r = readings[i];
     if (r.kind != SonarReadingKind::ECHO) continue;
-    for (const std::vector<Sample>& ray : rays_[i])
-      for (const Sample& smp : ray)
+    const std::vector<double>& ranges = cones_[i].ranges_m;
+    std::size_t first = 0, end = 0;
+    while (first < ranges.size() && ranges[first] < r.range_m) ++first;
+    for (end = first; end < ranges.size() && !(ranges[end] > r.range_m + occupied_depth_m_);) ++end;
+    for (const std::vector<Vec2>& ray : cones_[i].rays)
+      for (std::size_t k = first; k < end; ++k)
       {
-        if (smp.range_m < r.range_m) continue;
-        if (smp.range_m > r.range_m + occupied_depth_m_) break;
-        const int cell = cellOf(smp.point_base);
-        if (cell >= 0) occupied_s_[static_cast<std::size_t>(cell)] = stamp_s;
+        const int cell = cellOf(ray[k]);
+        if (cell >= 0) occupied_s[cell] = stamp_s;
       }
   }
   // Then free space. A ray without an echo stops at a cell with a recent echo:
@@ -98,20 +107,21 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
     const SonarReading& r = readings[i];
     if (r.kind == SonarReadingKind::FAULT) continue;
     const bool echo = r.kind == SonarReadingKind::ECHO;
-    const double free_m = echo ? r.range_m - margin_m_ : HUGE_VAL;
-    for (const std::vector<Sample>& ray : rays_[i])
-      for (const Sample& smp : ray)
+    const std::vector<double>& ranges = cones_[i].ranges_m;
+    std::size_t end = ranges.size();
+    if (echo)
+      for (end = 0; end < ranges.size() && !(ranges[end] > r.range_m - margin_m_);) ++end;
+    for (const std::vector<Vec2>& ray : cones_[i].rays)
+      for (std::size_t k = 0; k < end; ++k)
       {
-        if (smp.range_m > free_m) break;
-        const int index = cellOf(smp.point_base);
-        if (index < 0) continue;
-        const std::size_t cell = static_cast<std::size_t>(index);
-        if (occupied_s_[cell] >= stamp_s - occupied_hold_s_)
+        const int cell = cellOf(ray[k]);
+        if (cell < 0) continue;
+        if (occupied_s[cell] >= occupied_since_s)
         {
           if (!echo) break;
           continue;
         }
-        free_s_[cell] = stamp_s;
+        free_s[cell] = stamp_s;
       }
   }
 }

@@ -39,10 +39,12 @@ public:
   void clear();
 
 private:
-  struct Sample
+  /// One sonar's cone as rays of samples a cell apart; every ray samples the
+  /// same ranges, so a reading's band is one index range for all of them.
+  struct Cone
   {
-    double range_m;   ///< from the sonar [m]
-    Vec2 point_base;  ///< in base_link [m]
+    std::vector<double> ranges_m;         ///< from the sonar, nearest first [m]
+    std::vector<std::vector<Vec2>> rays;  ///< per ray, the samples at ranges_m in base_link [m]
   };
 
   /// Row-major index of the cell holding @p p_odom, -1 outside the grid.
@@ -56,7 +58,7 @@ private:
   Vec2 center_ = Vec2::Zero();                ///< odom position of the grid's centre [m]
   double margin_m_ = 0.0;                     ///< a cell's half diagonal [m]
   unsigned parity_ = 0;                       ///< which half of the sonars the last mark() recorded
-  std::vector<std::vector<std::vector<Sample>>> rays_;  ///< per sonar, per ray, nearest first
+  std::vector<Cone> cones_;                   ///< per sonar
   std::vector<double> free_s_;                ///< last seen free [s], -inf = never
   std::vector<double> occupied_s_;            ///< last echo in the cell [s], -inf = never
 };
