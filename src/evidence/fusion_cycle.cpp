@@ -25,6 +25,7 @@ constexpr double MAX_ODOM_STEP_M = 0.5;
 constexpr double MAX_ODOM_TURN_RAD = 1.0;
 // Wall normals tried by the planar test (PirModelParams::planar_tolerance_m): 5 deg apart.
 constexpr int PLANAR_NORMALS = 72;
+static_assert(PLANAR_NORMALS <= 256, "markPlanar keeps normal indices in uint8_t");
 // The new-echo rule (PirModelParams::new_echo_margin_s): a PIR silent this
 // long starts a new firing; a zone echo that moves more than this between
 // frames is another thing.
@@ -160,6 +161,16 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
       planar_cos_.push_back(off < 0.5 * PI - 0.2 ? std::cos(off) : 0.0);
       planar_ns_.push_back(std::cos(phi) * so.x_m + std::sin(phi) * so.y_m);
     }
+  // Per triple of sonars, the normals all three can see (a fifth or so of them).
+  const std::size_t n_sonars = robot_.sonars.size();
+  planar_normals_.resize(n_sonars * n_sonars * n_sonars);
+  for (std::size_t sa = 0; sa < n_sonars; ++sa)
+    for (std::size_t sb = 0; sb < n_sonars; ++sb)
+      for (std::size_t sc = 0; sc < n_sonars; ++sc)
+        for (int k = 0; k < PLANAR_NORMALS; ++k)
+          if (planar_cos_[sa * PLANAR_NORMALS + k] > 0.0 && planar_cos_[sb * PLANAR_NORMALS + k] > 0.0 &&
+              planar_cos_[sc * PLANAR_NORMALS + k] > 0.0)
+            planar_normals_[(sa * n_sonars + sb) * n_sonars + sc].push_back(static_cast<uint8_t>(k));
   pir_sees_moving_.resize(robot_.pirs.size());
   sources_.reserve(robot_.sonars.size() + robot_.pirs.size());
   anchors_.reserve(params_.zones.size());
@@ -302,9 +313,11 @@ void FusionCycle::markPlanar()
     const double ra = zone_echo_range_m_[a], rb = zone_echo_range_m_[b], rc = zone_echo_range_m_[c];
     const double *ca = row(planar_cos_, sa), *cb = row(planar_cos_, sb), *cc = row(planar_cos_, sc);
     const double *na = row(planar_ns_, sa), *nb = row(planar_ns_, sb), *nc = row(planar_ns_, sc);
-    for (int k = 0; k < PLANAR_NORMALS; ++k)
+    const std::size_t n_sonars = robot_.sonars.size();
+    const std::size_t triple = (static_cast<std::size_t>(sa) * n_sonars + static_cast<std::size_t>(sb)) * n_sonars +
+                               static_cast<std::size_t>(sc);
+    for (const uint8_t k : planar_normals_[triple])
     {
-      if (!(ca[k] > 0.0 && cb[k] > 0.0 && cc[k] > 0.0)) continue;
       const double d = rb * cb[k] + nb[k];  // the wall n.x = d that sonar b's echo puts there
       if (std::fabs((d - na[k]) / ca[k] - ra) <= tol && std::fabs((d - nc[k]) / cc[k] - rc) <= tol)
       {

@@ -232,6 +232,7 @@ private:
   std::vector<uint8_t> zone_planar_;   ///< the zone's echo lies on a line with its neighbours' (a wall)
   std::vector<int> pir_unplanar_;      ///< echo zones in each PIR's view that are not planar
   std::vector<double> planar_cos_, planar_ns_;  ///< per sonar and wall normal (markPlanar)
+  std::vector<std::vector<uint8_t>> planar_normals_;  ///< per sonar triple, the normals all three see (markPlanar)
   std::vector<uint8_t> pir_sees_moving_;
   std::vector<MassFunction> sources_;
 };
