@@ -2,7 +2,7 @@
 // benchmark's zero-contact target (docs/benchmark.md, "Eleventh round").
 //
 //   hfr_avoidability --scenario FILE|DIR [--scenario ...] [--seeds N] [--config DIR]
-//                    [--after S] [--beam N] [--walker-truth] [--quiet]
+//                    [--after S] [--beam N] [--clearance M] [--walker-truth] [--quiet]
 //
 // Runs each scenario in process as hfr_run does, keeping the last
 // seconds of the world (people included) at every sensor frame. At each human
@@ -27,6 +27,10 @@
 // escapes begin with (drives that reach the same state are merged); then
 // the counts. Two contacts that begin in the same frame are one line.
 // --walker-truth runs the stack as hfr_run --walker-truth does.
+// --clearance M (> 0) asks the same of every time someone comes within M of
+// the robot (rim to body; gone again beyond M + 5 cm) instead of every
+// contact, an escape keeping everyone beyond M: with 0.45, for the
+// benchmark's time-within-0.45 m target.
 #include "human_friendly_robot/config/yaml_reader.h"
 #include "human_friendly_robot/control/vpf_terms.h"
 #include "human_friendly_robot/pipeline/inprocess.h"
@@ -57,6 +61,8 @@ constexpr double STEP_S = 0.025;    // integration and check step
 // A gap at a check must exceed this: between checks people and robot close
 // by up to (0.8 + 0.6) m/s * STEP_S.
 constexpr double MARGIN_M = 0.035;
+// --clearance: someone within M who has not been beyond M + this since is the same episode.
+constexpr double RELEASE_M = 0.05;
 constexpr double SENSOR_RANGE_M = 3.0;
 
 // What the stack knew of a person at a frame (bits): a HUMAN zone's echo
@@ -110,6 +116,7 @@ struct Node
 struct Drive
 {
   double max_wheel_accel_rad_s2, wheel_radius_m, separation_m, robot_radius_m;
+  double human_clearance_m;  // an escape keeps people beyond this (--clearance; 0: not touching)
 };
 
 struct Envelope
@@ -155,7 +162,7 @@ bool advance(Node& n, const std::pair<double, double>& target, const Drive& d)
     n.pose.yaw_rad = hfr::wrapAngle(n.pose.yaw_rad + w * STEP_S);
     n.world.stepHumans(STEP_S, n.pose.position(), d.robot_radius_m);
     n.gap_m = nearestHuman(n.world, n.pose.position(), d.robot_radius_m);
-    if (n.gap_m <= MARGIN_M || nearestStatic(n.world, n.pose.position(), d.robot_radius_m) <= MARGIN_M)
+    if (n.gap_m <= d.human_clearance_m + MARGIN_M || nearestStatic(n.world, n.pose.position(), d.robot_radius_m) <= MARGIN_M)
       return false;
   }
   return true;
@@ -224,6 +231,7 @@ int main(int argc, char** argv)
   int seeds = 1;
   double after_s = 2.0;
   size_t beam = 1500;
+  double clearance_m = 0.0;
   bool quiet = false;
   bool walker_truth = false;
   for (int i = 1; i < argc; ++i)
@@ -235,18 +243,20 @@ int main(int argc, char** argv)
     else if (a == "--seeds") seeds = std::atoi(value().c_str());
     else if (a == "--after") after_s = std::atof(value().c_str());
     else if (a == "--beam") beam = static_cast<size_t>(std::atol(value().c_str()));
+    else if (a == "--clearance") clearance_m = std::atof(value().c_str());
     else if (a == "--quiet") quiet = true;
     else if (a == "--walker-truth") walker_truth = true;
     else
     {
       std::fprintf(stderr, "unknown argument %s\nusage: hfr_avoidability --scenario FILE|DIR [--scenario ...] "
-                           "[--seeds N] [--config DIR] [--after S] [--beam N] [--walker-truth] [--quiet]\n", a.c_str());
+                           "[--seeds N] [--config DIR] [--after S] [--beam N] [--clearance M] [--walker-truth] "
+                           "[--quiet]\n", a.c_str());
       return 2;
     }
   }
-  if (inputs.empty() || seeds < 1 || !(after_s > 0.0) || beam < 1)
+  if (inputs.empty() || seeds < 1 || !(after_s > 0.0) || beam < 1 || !(clearance_m >= 0.0 && clearance_m < 3.0))
   {
-    std::fprintf(stderr, "need --scenario, --seeds >= 1, --after > 0 and --beam >= 1\n");
+    std::fprintf(stderr, "need --scenario, --seeds >= 1, --after > 0, --beam >= 1 and --clearance in [0, 3) m\n");
     return 2;
   }
   std::vector<std::string> files;
@@ -284,7 +294,9 @@ int main(int argc, char** argv)
   }
 
   const hfr::DriveConfig& dc = params.robot.drive;
-  const Drive drive{dc.max_wheel_accel_rad_s2, dc.wheel_radius_m, dc.wheel_separation_m, params.robot.radius_m};
+  const Drive drive{dc.max_wheel_accel_rad_s2, dc.wheel_radius_m, dc.wheel_separation_m, params.robot.radius_m,
+                    clearance_m};
+  const char* what = clearance_m > 0.0 ? "times someone came within the clearance" : "human contacts";
   Envelope envs[2] = {{"controller", {}}, {"drive", {}}};
   const hfr::control::LimitParams& lim = params.vpf.limits;
   std::vector<std::pair<double, double>> ctrl_cmds;  // (v, omega) of envs[0]'s targets
@@ -311,6 +323,7 @@ int main(int argc, char** argv)
       ++runs;
       std::deque<Snapshot> past;
       std::vector<double> far_since_s(sc.humans.size(), 0.0);  // last frame each person was beyond sensor range
+      std::vector<char> near(sc.humans.size(), 0);             // --clearance: within it, not yet released
       int contacts = 0;
       auto observer = [&](const hfr::sim::Simulator& sim, const hfr::pipeline::Pipeline& pipeline) {
         const double now_s = sim.timeS();
@@ -323,6 +336,7 @@ int main(int argc, char** argv)
         const World& w = sim.world();
         int nearest = -1;
         double nearest_gap = std::numeric_limits<double>::infinity();
+        bool came_near = false;
         for (size_t i = 0; i < w.humans().size(); ++i)
         {
           const double d = (w.humans()[i].position_m - pose.position()).norm();
@@ -333,9 +347,18 @@ int main(int argc, char** argv)
             nearest_gap = gap;
             nearest = static_cast<int>(i);
           }
+          if (!near[i] && gap <= clearance_m) came_near = true;
+          near[i] = gap <= clearance_m || (near[i] && gap <= clearance_m + RELEASE_M);
         }
-        if (sim.metrics().human_contacts <= contacts) return;
-        contacts = sim.metrics().human_contacts;
+        if (clearance_m > 0.0)
+        {
+          if (!came_near) return;
+        }
+        else
+        {
+          if (sim.metrics().human_contacts <= contacts) return;
+          contacts = sim.metrics().human_contacts;
+        }
         const size_t who = static_cast<size_t>(nearest);
         Event e{sc.name + ":" + std::to_string(sc.seed), now_s, nearest, sc.humans[who].reactive,
                 sim.robot().linearSpeed(), now_s - far_since_s[who], {std::nan(""), std::nan("")}, 0, 0, 0.0, 0.0};
@@ -388,8 +411,9 @@ int main(int argc, char** argv)
       hfr::pipeline::runInProcess(sc, params, observer);
     }
 
-  std::printf("%zu human contacts in %d runs; after the contact an escape must stay clear for %.1f s\n",
-              events.size(), runs, after_s);
+  std::printf("%zu %s in %d runs; after each an escape must stay clear for %.1f s\n", events.size(), what, runs,
+              after_s);
+  if (clearance_m > 0.0) std::printf("clearance: %.2f m from every person\n", clearance_m);
   std::printf("%-12s", "lead <= s");
   for (double lead : LEADS_S) std::printf(" %6.2f", lead);
   std::printf("   none\n");

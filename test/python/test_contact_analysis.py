@@ -2,7 +2,9 @@
 """scripts/contact_analysis finds the human contacts the simulator counted:
 runs where a person cannot be avoided (walked_into.yaml) and runs without
 contact (crossing), in process with `hfr_run --trace`; the analysis must
-report the same number of events and runs as the results JSON.
+report the same number of events and runs as the results JSON, and about
+the same time within 0.45 m of people (one person each, so the person-seconds
+are the results' seconds, up to the first frames the analysis skips).
 Usage: test_contact_analysis.py HFR_RUN [rosunit args]"""
 import json
 import os
@@ -40,6 +42,11 @@ class ContactAnalysis(unittest.TestCase):
             m = re.match(r"(\d+) human contact events in (\d+) runs", out)
             self.assertIsNotNone(m, out)
             self.assertEqual((int(m.group(1)), int(m.group(2))), (contacts, touched), out)
+            near = sum(r["time_within_0_45m_of_human_s"] for r in runs)
+            self.assertGreater(near, 0.0)
+            m = re.search(r"^([\d.]+) person-seconds within 0.45 m", out, re.M)
+            self.assertIsNotNone(m, out)
+            self.assertAlmostEqual(float(m.group(1)), near, delta=0.1 + 0.01 * near, msg=out)
 
 
 if __name__ == "__main__":
