@@ -90,9 +90,9 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
     const SonarReading& r = readings[i];
     if (r.kind != SonarReadingKind::ECHO) continue;
     const std::vector<double>& ranges = cones_[i].ranges_m;
-    std::size_t first = 0, end = 0;
-    while (first < ranges.size() && ranges[first] < r.range_m) ++first;
-    for (end = first; end < ranges.size() && !(ranges[end] > r.range_m + occupied_depth_m_);) ++end;
+    const std::size_t first = std::lower_bound(ranges.begin(), ranges.end(), r.range_m) - ranges.begin();
+    const std::size_t end =
+        std::upper_bound(ranges.begin(), ranges.end(), r.range_m + occupied_depth_m_) - ranges.begin();
     for (const std::vector<Vec2>& ray : cones_[i].rays)
       for (std::size_t k = first; k < end; ++k)
       {
@@ -108,9 +108,8 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
     if (r.kind == SonarReadingKind::FAULT) continue;
     const bool echo = r.kind == SonarReadingKind::ECHO;
     const std::vector<double>& ranges = cones_[i].ranges_m;
-    std::size_t end = ranges.size();
-    if (echo)
-      for (end = 0; end < ranges.size() && !(ranges[end] > r.range_m - margin_m_);) ++end;
+    const std::size_t end =
+        echo ? std::upper_bound(ranges.begin(), ranges.end(), r.range_m - margin_m_) - ranges.begin() : ranges.size();
     for (const std::vector<Vec2>& ray : cones_[i].rays)
       for (std::size_t k = 0; k < end; ++k)
       {

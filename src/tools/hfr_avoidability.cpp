@@ -162,7 +162,8 @@ bool advance(Node& n, const std::pair<double, double>& target, const Drive& d)
     n.pose.yaw_rad = hfr::wrapAngle(n.pose.yaw_rad + w * STEP_S);
     n.world.stepHumans(STEP_S, n.pose.position(), d.robot_radius_m);
     n.gap_m = nearestHuman(n.world, n.pose.position(), d.robot_radius_m);
-    if (n.gap_m <= d.human_clearance_m + MARGIN_M || nearestStatic(n.world, n.pose.position(), d.robot_radius_m) <= MARGIN_M)
+    if (n.gap_m <= d.human_clearance_m + MARGIN_M ||
+        nearestStatic(n.world, n.pose.position(), d.robot_radius_m) <= MARGIN_M)
       return false;
   }
   return true;
