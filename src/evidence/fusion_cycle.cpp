@@ -303,6 +303,7 @@ void FusionCycle::markPlanar()
   auto row = [](const std::vector<double>& table, int sonar) {
     return &table[static_cast<std::size_t>(sonar) * PLANAR_NORMALS];
   };
+  const std::size_t n_sonars = robot_.sonars.size();
   // Three neighbouring echoes that one straight wall explains (each the
   // nearest hit of that wall within its cone) are that wall.
   for (std::size_t b = 0; b < n; ++b)
@@ -313,7 +314,6 @@ void FusionCycle::markPlanar()
     const double ra = zone_echo_range_m_[a], rb = zone_echo_range_m_[b], rc = zone_echo_range_m_[c];
     const double *ca = row(planar_cos_, sa), *cb = row(planar_cos_, sb), *cc = row(planar_cos_, sc);
     const double *na = row(planar_ns_, sa), *nb = row(planar_ns_, sb), *nc = row(planar_ns_, sc);
-    const std::size_t n_sonars = robot_.sonars.size();
     const std::size_t triple = (static_cast<std::size_t>(sa) * n_sonars + static_cast<std::size_t>(sb)) * n_sonars +
                                static_cast<std::size_t>(sc);
     for (const uint8_t k : planar_normals_[triple])

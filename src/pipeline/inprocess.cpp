@@ -16,8 +16,6 @@ namespace hfr::pipeline {
 namespace {
 
 constexpr double INF = std::numeric_limits<double>::infinity();
-// echoNearPerson(): an echo this near a body's rim saw that person [m].
-constexpr double SEEN_M = 0.5;
 
 /// The simulator's people as the VPF's walkers (PipelineParams::walker_truth).
 class TruthWalkers
@@ -77,7 +75,7 @@ bool echoNearPerson(const ZoneReport& zone, const Pose2& robot_pose, const sim::
 {
   if (!std::isfinite(zone.range_m)) return false;
   const Vec2 echo = robot_pose.toParent(zone.range_m * control::bearingUnit(zone.bearing_rad));
-  return (echo - person.position_m).norm() - person.radius_m <= SEEN_M;
+  return (echo - person.position_m).norm() - person.radius_m <= NEAR_PERSON_M;
 }
 
 PipelineParams loadPipelineParams(const std::string& dir)

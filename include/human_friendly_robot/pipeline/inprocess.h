@@ -37,7 +37,10 @@ struct SingleSensorDetection
 /// @throws config::ConfigError on a missing file or a bad key.
 PipelineParams loadPipelineParams(const std::string& config_dir);
 
-/// Whether @p zone's echo saw @p person: it lies within 0.5 m of their body's
+/// An echo (or a track) this near a person's body rim saw that person [m].
+constexpr double NEAR_PERSON_M = 0.5;
+
+/// Whether @p zone's echo saw @p person: it lies within NEAR_PERSON_M of their body's
 /// rim (the echo is put on the zone's sonar axis, the person may be anywhere
 /// across the cone), whatever the zone's decision. The rule of
 /// WalkerTruth::Source::SEEN and of hfr_avoidability's "knew".
