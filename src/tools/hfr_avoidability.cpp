@@ -67,9 +67,8 @@ constexpr double SENSOR_RANGE_M = 3.0;
 
 // What the stack knew of a person at a frame (bits): a HUMAN zone's echo
 // near them (hfr::pipeline::echoNearPerson()), one that arrived, a confident
-// track near them (the same distance).
+// track near them (within hfr::pipeline::NEAR_PERSON_M as well).
 constexpr char SEEN = 1, ARRIVED = 2, TRACKED = 4;
-constexpr double TRACK_NEAR_M = 0.5;
 
 /// The world and the robot at one sensor frame.
 struct Snapshot
@@ -98,7 +97,7 @@ std::vector<char> knowledge(const hfr::sim::Simulator& sim, const hfr::pipeline:
     const hfr::control::WalkerTracker& tracker = p.vpf().walkers();
     for (const hfr::control::WalkerTrack& t : tracker.tracks())
       if (tracker.confident(t) &&
-          (odom_origin.toParent(t.position_m) - h.position_m).norm() - h.radius_m <= TRACK_NEAR_M)
+          (odom_origin.toParent(t.position_m) - h.position_m).norm() - h.radius_m <= hfr::pipeline::NEAR_PERSON_M)
         known[i] |= TRACKED;
   }
   return known;
@@ -337,7 +336,8 @@ int main(int argc, char** argv)
         const World& w = sim.world();
         int nearest = -1;
         double nearest_gap = std::numeric_limits<double>::infinity();
-        bool came_near = false;
+        int came_near = -1;  // --clearance: the nearest of those who came within it this frame
+        double came_gap = std::numeric_limits<double>::infinity();
         for (size_t i = 0; i < w.humans().size(); ++i)
         {
           const double d = (w.humans()[i].position_m - pose.position()).norm();
@@ -348,12 +348,17 @@ int main(int argc, char** argv)
             nearest_gap = gap;
             nearest = static_cast<int>(i);
           }
-          if (!near[i] && gap <= clearance_m) came_near = true;
+          if (!near[i] && gap <= clearance_m && gap < came_gap)
+          {
+            came_gap = gap;
+            came_near = static_cast<int>(i);
+          }
           near[i] = gap <= clearance_m || (near[i] && gap <= clearance_m + RELEASE_M);
         }
         if (clearance_m > 0.0)
         {
-          if (!came_near) return;
+          if (came_near < 0) return;
+          nearest = came_near;  // the episode is theirs, not someone's already near
         }
         else
         {
