@@ -52,23 +52,36 @@ const char* toString(CombinationStatus status)
 
 Masses conjunctive(const Masses& a, const Masses& b)
 {
+  // Each sum of eq. (1) is taken in the same order (i, then j) on both paths,
+  // and a zero mass adds +0 and changes no sum, so the paths agree to the bit.
   Masses out{};
-  // Sensor BPAs have two or three focal sets, so skipping zero masses makes
-  // this far cheaper than the full 8 x 8 products; b's focal sets are listed
-  // once instead of being tested for every focal set of a.
-  FocalSet focal_b[NUM_SETS];
   int n_b = 0;
-  for (FocalSet j = 0; j < NUM_SETS; ++j)
-    if (b[j] != 0.0) focal_b[n_b++] = j;
+  FocalSet set = EMPTY;
+  for (FocalSet j = 0; j < THETA; ++j)
+    if (b[j] != 0.0)
+    {
+      set = j;
+      ++n_b;
+    }
+  if (n_b <= 1)
+  {
+    // b is a simple support function (every sensor model's shape): 16 products.
+    const double m_set = b[set], m_theta = b[THETA];
+    for (FocalSet i = 0; i < NUM_SETS; ++i)
+    {
+      out[i & set] += a[i] * m_set;  // A_i ∩ B_j = C_k, eq. (1)
+      out[i] += a[i] * m_theta;
+    }
+    return out;
+  }
+  // All 64 products, unrolled so that the indices are constants and `out`
+  // stays in registers: cheaper than skipping the zero masses by branches.
+#pragma GCC unroll 8
   for (FocalSet i = 0; i < NUM_SETS; ++i)
   {
     const double ma = a[i];
-    if (ma == 0.0) continue;
-    for (int k = 0; k < n_b; ++k)
-    {
-      const FocalSet j = focal_b[k];
-      out[i & j] += ma * b[j];  // A_i ∩ B_j = C_k, eq. (1)
-    }
+#pragma GCC unroll 8
+    for (FocalSet j = 0; j < NUM_SETS; ++j) out[i & j] += ma * b[j];
   }
   return out;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 namespace hfr::evidence {
 
@@ -32,13 +31,18 @@ FreeSpaceMemory::FreeSpaceMemory(double cell_m, double half_size_m, double occup
     for (double d = cell_m_; d < s.max_range_m; d += cell_m_) cone.ranges_m.push_back(d);
     const double half_rad = std::max(0.0, 0.5 * s.fov_rad - std::asin(std::min(1.0, margin_m_ / s.max_range_m)));
     const int n = std::max(1, static_cast<int>(std::ceil(2.0 * half_rad * s.max_range_m / cell_m_)));
+    cone.n_rays = static_cast<std::size_t>(n) + 1;
     for (int k = 0; k <= n; ++k)
     {
       const double a = s.yaw_rad - half_rad + 2.0 * half_rad * k / n;
-      std::vector<Vec2> ray;
-      for (const double d : cone.ranges_m) ray.emplace_back(s.x_m + d * std::cos(a), s.y_m + d * std::sin(a));
-      cone.rays.push_back(std::move(ray));
+      for (const double d : cone.ranges_m)
+      {
+        cone.x_m.push_back(s.x_m + d * std::cos(a));
+        cone.y_m.push_back(s.y_m + d * std::sin(a));
+        reach_m_ = std::max(reach_m_, std::hypot(cone.x_m.back(), cone.y_m.back()));
+      }
     }
+    cells_.resize(std::max(cells_.size(), cone.ranges_m.size()));
   }
 }
 
@@ -73,10 +77,23 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
   const double oy = (odom_pose.y_m - center_.y() + half_size_m_) * inv;
   const int side = side_;
   const double side_d = side_;
-  auto cellOf = [&](const Vec2& p) {
-    const double fx = ox + c * p.x() - s * p.y(), fy = oy + s * p.x() + c * p.y();
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < side_d && fy < side_d)) return -1;
-    return static_cast<int>(fy) * side + static_cast<int>(fx);
+  // Every sample lies within reach_m_ of the robot, and the grid follows the
+  // robot: unless the grid is smaller than the sonars' reach, all of them
+  // are inside it and their cells need no bounds test (the same cells).
+  const bool inside = (odom_pose.position() - center_).cwiseAbs().maxCoeff() + reach_m_ < half_size_m_ - cell_m_;
+  int* const cells = cells_.data();
+  // The cells of samples [first, end) of one ray into cells[], -1 outside the grid.
+  auto cellsOf = [&](const Cone& cone, std::size_t ray, std::size_t first, std::size_t end) {
+    const double* const x = cone.x_m.data() + ray * cone.ranges_m.size();
+    const double* const y = cone.y_m.data() + ray * cone.ranges_m.size();
+    for (std::size_t k = first; k < end; ++k)
+    {
+      const double fx = ox + c * x[k] - s * y[k], fy = oy + s * x[k] + c * y[k];
+      if (inside || (fx >= 0.0 && fy >= 0.0 && fx < side_d && fy < side_d))
+        cells[k] = static_cast<int>(fy) * side + static_cast<int>(fx);
+      else
+        cells[k] = -1;
+    }
   };
   double* const free_s = free_s_.data();
   double* const occupied_s = occupied_s_.data();
@@ -89,16 +106,17 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
   {
     const SonarReading& r = readings[i];
     if (r.kind != SonarReadingKind::ECHO) continue;
-    const std::vector<double>& ranges = cones_[i].ranges_m;
+    const Cone& cone = cones_[i];
+    const std::vector<double>& ranges = cone.ranges_m;
     const std::size_t first = std::lower_bound(ranges.begin(), ranges.end(), r.range_m) - ranges.begin();
     const std::size_t end =
         std::upper_bound(ranges.begin(), ranges.end(), r.range_m + occupied_depth_m_) - ranges.begin();
-    for (const std::vector<Vec2>& ray : cones_[i].rays)
+    for (std::size_t ray = 0; ray < cone.n_rays; ++ray)
+    {
+      cellsOf(cone, ray, first, end);
       for (std::size_t k = first; k < end; ++k)
-      {
-        const int cell = cellOf(ray[k]);
-        if (cell >= 0) occupied_s[cell] = stamp_s;
-      }
+        if (cells[k] >= 0) occupied_s[cells[k]] = stamp_s;
+    }
   }
   // Then free space. A ray without an echo stops at a cell with a recent echo:
   // the echo was lost (a dropout), the wall is still there.
@@ -107,13 +125,16 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
     const SonarReading& r = readings[i];
     if (r.kind == SonarReadingKind::FAULT) continue;
     const bool echo = r.kind == SonarReadingKind::ECHO;
-    const std::vector<double>& ranges = cones_[i].ranges_m;
+    const Cone& cone = cones_[i];
+    const std::vector<double>& ranges = cone.ranges_m;
     const std::size_t end =
         echo ? std::upper_bound(ranges.begin(), ranges.end(), r.range_m - margin_m_) - ranges.begin() : ranges.size();
-    for (const std::vector<Vec2>& ray : cones_[i].rays)
+    for (std::size_t ray = 0; ray < cone.n_rays; ++ray)
+    {
+      cellsOf(cone, ray, 0, end);
       for (std::size_t k = 0; k < end; ++k)
       {
-        const int cell = cellOf(ray[k]);
+        const int cell = cells[k];
         if (cell < 0) continue;
         if (occupied_s[cell] >= occupied_since_s)
         {
@@ -122,6 +143,7 @@ void FreeSpaceMemory::mark(const Pose2& odom_pose, const std::vector<SonarReadin
         }
         free_s[cell] = stamp_s;
       }
+    }
   }
 }
 

@@ -175,12 +175,14 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   sources_.reserve(robot_.sonars.size() + robot_.pirs.size());
   anchors_.reserve(params_.zones.size());
   arc_dirs_.resize(robot_.sonars.size());
+  sonar_axes_.resize(robot_.sonars.size());
   for (std::size_t i = 0; i < robot_.sonars.size(); ++i)
     for (int k = 0; k < ARC_POINTS; ++k)
     {
       const SonarConfig& c = robot_.sonars[i];
       const double a = c.yaw_rad + 0.5 * c.fov_rad * (2.0 * k / (ARC_POINTS - 1) - 1.0);
       arc_dirs_[i][static_cast<std::size_t>(k)] = Vec2(std::cos(a), std::sin(a));
+      sonar_axes_[i] = Vec2(std::cos(c.yaw_rad), std::sin(c.yaw_rad));
     }
   if (params_.temporal.track_still_people)
     free_space_.emplace(FREE_SPACE_CELL_M, FREE_SPACE_HALF_SIZE_M, STILL_PERSON_DEPTH_M,
@@ -265,7 +267,11 @@ void FusionCycle::holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMem
     const Vec2 p = report.range_m * Vec2(std::cos(report.bearing_rad), std::sin(report.bearing_rad));
     mem.has_echo = true;
     mem.echo_in_odom = frame.odom_valid;
-    mem.echo_point_m = frame.odom_valid ? frame.odom_pose.toParent(p) : p;
+    // Pose2::toParent with this frame's cos and sin of the yaw.
+    const Pose2& o = frame.odom_pose;
+    mem.echo_point_m = frame.odom_valid ? Vec2(o.x_m + odom_cos_ * p.x() - odom_sin_ * p.y(),
+                                               o.y_m + odom_sin_ * p.x() + odom_cos_ * p.y())
+                                        : p;
     mem.echo_s = frame.stamp_s;
     return;
   }
@@ -443,7 +449,7 @@ bool FusionCycle::triggeredPirSees(std::size_t zone, const SensorFrame& frame) c
   return false;
 }
 
-ZoneClass FusionCycle::decide(const ZoneEvidence& z) const
+ZoneClass FusionCycle::decide(const ZoneEvidence& z, double p_human) const
 {
   const DecisionParams& d = params_.decision;
   if (!z.trusted) return ZoneClass::UNKNOWN;
@@ -451,7 +457,7 @@ ZoneClass FusionCycle::decide(const ZoneEvidence& z) const
   // the zone free: a heat source) are never a confident answer.
   if (z.frame_conflict >= d.conflict_threshold) return ZoneClass::UNKNOWN;
   const MassFunction& m = z.mass;
-  if (m.pignistic(HUMAN) >= d.human_threshold) return ZoneClass::HUMAN;  // paper step 5
+  if (p_human >= d.human_threshold) return ZoneClass::HUMAN;  // paper step 5
   if (m.belief(OCCUPIED) >= d.occupied_threshold)
   {
     // Occupied but not human enough: "object" needs positive evidence against
@@ -532,6 +538,9 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     }
     has_odom_ = true;
     last_odom_ = frame.odom_pose;
+  }
+  if (frame.odom_valid)
+  {
     odom_cos_ = std::cos(frame.odom_pose.yaw_rad);
     odom_sin_ = std::sin(frame.odom_pose.yaw_rad);
   }
@@ -566,7 +575,10 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
     {
       const SonarReading& s = readings_[f.sonar];
       if (!echoInFootprint(s, f, params_.sonar)) continue;
-      const Vec2 p = echoPoint(robot_.sonars[f.sonar], s.range_m);
+      // echoPoint() with the sonar's axis computed once.
+      const SonarConfig& so = robot_.sonars[f.sonar];
+      const Vec2& axis = sonar_axes_[f.sonar];
+      const Vec2 p(so.x_m + s.range_m * axis.x(), so.y_m + s.range_m * axis.y());
       const double range = p.norm();
       zone_has_echo_[z] = 1;
       if (ask_motion && !zone_moving_[z] && motion_.moving(static_cast<std::size_t>(f.sonar)))
@@ -690,7 +702,7 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
 
     // Steps 4 and 5: probability of a human and the decision.
     fillBelief(ze.mass, ze.frame_conflict, report);
-    const ZoneClass evidence_decision = decide(ze);
+    const ZoneClass evidence_decision = decide(ze, report.p_human);
     report.decision = evidence_decision;
     if (still && evidence_decision != ZoneClass::HUMAN && evidence_decision != ZoneClass::FREE && ze.trusted &&
         ze.frame_conflict < params_.decision.conflict_threshold)

@@ -106,7 +106,12 @@ double MassFunction::pignistic(FocalSet set) const
   for (FocalSet b = 1; b < NUM_SETS; ++b)
   {
     const int shared = cardinality(static_cast<FocalSet>(b & set));
-    if (shared) p += m_[b] * shared / cardinality(b);
+    if (!shared) continue;
+    // m * shared / |b| with the division only where it is not exact: x / 2
+    // and x * 0.5 are the same double, and so are x / 1 and x.
+    const double x = m_[b] * shared;
+    const int card = cardinality(b);
+    p += card == 1 ? x : (card == 2 ? x * 0.5 : x / card);
   }
   return p;
 }

@@ -43,8 +43,11 @@ private:
   /// same ranges, so a reading's band is one index range for all of them.
   struct Cone
   {
-    std::vector<double> ranges_m;         ///< from the sonar, nearest first [m]
-    std::vector<std::vector<Vec2>> rays;  ///< per ray, the samples at ranges_m in base_link [m]
+    std::vector<double> ranges_m;  ///< from the sonar, nearest first [m]
+    std::size_t n_rays = 0;
+    /// The samples in base_link, ray after ray, each at ranges_m [m]
+    /// (coordinates apart, so that a ray's cells are computed in one vector loop).
+    std::vector<double> x_m, y_m;
   };
 
   /// Row-major index of the cell holding @p p_odom, -1 outside the grid.
@@ -59,6 +62,8 @@ private:
   double margin_m_ = 0.0;                     ///< a cell's half diagonal [m]
   unsigned parity_ = 0;                       ///< which half of the sonars the last mark() recorded
   std::vector<Cone> cones_;                   ///< per sonar
+  double reach_m_ = 0.0;                      ///< the farthest sample from base_link's origin [m]
+  std::vector<int> cells_;                    ///< scratch: one ray's cells
   std::vector<double> free_s_;                ///< last seen free [s], -inf = never
   std::vector<double> occupied_s_;            ///< last echo in the cell [s], -inf = never
 };

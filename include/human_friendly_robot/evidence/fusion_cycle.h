@@ -186,7 +186,8 @@ private:
   static double arcDistance(const EchoArc& a, const EchoArc& b);
   /// Moves the anchor near @p arc there, or adds one (replacing the oldest when full).
   void recordAnchor(const EchoArc& arc, double stamp_s);
-  ZoneClass decide(const ZoneEvidence& z) const;
+  /// @param p_human  z.mass.pignistic(HUMAN), already in the zone's report
+  ZoneClass decide(const ZoneEvidence& z, double p_human) const;
   /// Records @p report's echo, or gives a HUMAN zone without one its recent
   /// echo (TemporalParams::echo_hold_s).
   void holdEcho(const SensorFrame& frame, ZoneReport& report, ZoneMemory& mem) const;
@@ -222,7 +223,8 @@ private:
   std::vector<double> zone_echo_range_m_;  ///< that echo's range from the sonar [m]
   std::vector<EchoArc> zone_arc_;          ///< that echo's arc in odom (track_still_people only)
   std::vector<EchoArc> arc_dirs_;          ///< per sonar, the arc's directions in its cone (unit, base_link)
-  double odom_cos_ = 1.0, odom_sin_ = 0.0; ///< this frame's odom yaw, for echoArc
+  std::vector<Vec2> sonar_axes_;           ///< per sonar, its axis (unit, base_link)
+  double odom_cos_ = 1.0, odom_sin_ = 0.0; ///< this frame's odom yaw (when valid), for echoArc and holdEcho
   std::vector<uint8_t> pir_explained_;
   std::vector<uint8_t> zone_moving_;
   std::vector<int> pir_known_humans_;   ///< echo zones in each PIR's view decided HUMAN last frame (explain_by_known_human)

@@ -281,5 +281,35 @@ TEST(Unit, ConjunctiveKeepsConflictOnEmptySet)
   EXPECT_NEAR(raw[THETA], 0.2, EXACT);
 }
 
+
+TEST(Unit, ConjunctiveEqualsTheTextbookSumToTheBit)
+{
+  // conjunctive() has a path for simple support functions and an unrolled
+  // one; both must give exactly eq. (1)'s sums taken in the order (i, j)
+  // over the non-zero masses, so that fusion's results do not depend on them.
+  auto reference = [](const Masses& a, const Masses& b) {
+    Masses out{};
+    for (FocalSet i = 0; i < NUM_SETS; ++i)
+      for (FocalSet j = 0; j < NUM_SETS; ++j)
+        if (a[i] != 0.0 && b[j] != 0.0) out[i & j] += a[i] * b[j];
+    return out;
+  };
+  std::mt19937 rng(SEED);
+  std::uniform_int_distribution<int> set(1, 6);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int n = 0; n < RANDOM_CASES; ++n)
+  {
+    Masses raw = randomMass(rng).masses();
+    raw = conjunctive(raw, randomMass(rng).masses());  // some conflict on the empty set, as in a chain
+    const MassFunction simple = MassFunction::simpleSupport(static_cast<FocalSet>(set(rng)), unit(rng));
+    const MassFunction general = randomMass(rng), vacuous;
+    for (const MassFunction* b : {&simple, &general, &vacuous})
+    {
+      const Masses got = conjunctive(raw, b->masses()), want = reference(raw, b->masses());
+      for (FocalSet s = 0; s < NUM_SETS; ++s) ASSERT_EQ(got[s], want[s]) << "case " << n << ", set " << int(s);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hfr::evidence
