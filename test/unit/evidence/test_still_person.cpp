@@ -306,5 +306,18 @@ TEST(FreeSpaceMemory, StartsAfreshWhenTheRobotLeavesTheGrid)
   EXPECT_GE(m.lastFree(Vec2(4.0, 0.0)), 1.0);
 }
 
+TEST(FreeSpaceMemory, AGridSmallerThanTheSonarsReachMarksOnlyItsOwnCells)
+{
+  // Sonar 0's rays reach 3.2 m, beyond this grid's 1.6 m: mark() must test
+  // each sample against the grid's bounds (the big grids skip that).
+  const RobotConfig robot = RobotConfig::reference();
+  FreeSpaceMemory m(0.2, 1.6, 0.3, 30.0, robot.sonars);
+  for (int k = 0; k < 2; ++k) m.mark(Pose2{}, readings(INF), 0.05 * k);
+  EXPECT_GE(m.lastFree(Vec2(1.0, 0.0)), 0.0);
+  EXPECT_GE(m.lastFree(Vec2(1.5, 0.0)), 0.0);
+  EXPECT_EQ(m.lastFree(Vec2(2.5, 0.0)), -INF);  // outside the grid
+  EXPECT_EQ(m.lastFree(Vec2(-1.1, 0.3)), -INF);  // behind the sonar (where a row overflowing +x would land)
+}
+
 }  // namespace
 }  // namespace hfr::evidence
