@@ -105,7 +105,9 @@ void fromLcm(const hfr_lcm::heartbeat_t& in, Heartbeat& out)
   out.utime = in.utime;
   out.seq = in.seq;
   out.name = in.name;
-  out.state = (in.state == 0) ? Heartbeat::State::OK : (in.state == 1) ? Heartbeat::State::WARN : Heartbeat::State::ERROR;
+  out.state = (in.state == 0)   ? Heartbeat::State::OK
+              : (in.state == 1) ? Heartbeat::State::WARN
+                                : Heartbeat::State::ERROR;
   out.uptime_ms = in.uptime_ms;
 }
 
@@ -188,7 +190,8 @@ bool decode(const void* data, size_t size, Heartbeat& out, std::string& error)
   if (data && size >= NAME_LENGTH_OFFSET + 4)
   {
     const auto* b = static_cast<const uint8_t*>(data) + NAME_LENGTH_OFFSET;
-    const int32_t n = static_cast<int32_t>((uint32_t{b[0]} << 24) | (uint32_t{b[1]} << 16) | (uint32_t{b[2]} << 8) | b[3]);
+    const int32_t n =
+        static_cast<int32_t>((uint32_t{b[0]} << 24) | (uint32_t{b[1]} << 16) | (uint32_t{b[2]} << 8) | b[3]);
     if (n < 1)
     {
       error = "heartbeat_t: bad name length " + std::to_string(n);

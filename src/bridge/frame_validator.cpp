@@ -67,7 +67,8 @@ FrameCheck FrameValidator::check(const McuFrame& f)
   if (f.mcu_status & (mcu::BROWNOUT | mcu::SONAR_BUS_FAULT))
   {
     c.problems |= MCU_FAULT;
-    if (c.reason.empty()) c.reason = "MCU reports " + std::string(f.mcu_status & mcu::BROWNOUT ? "brownout" : "sonar bus fault");
+    if (c.reason.empty())
+      c.reason = "MCU reports " + std::string(f.mcu_status & mcu::BROWNOUT ? "brownout" : "sonar bus fault");
   }
   if (!c.reason.empty())
   {

@@ -58,7 +58,8 @@ ApfController::ApfController(const ApfParams& params, const RobotConfig& robot) 
   const DriveConfig& d = robot_.drive;
   if (!positiveFinite(robot_.radius_m) || !positiveFinite(d.wheel_radius_m) || !positiveFinite(d.wheel_separation_m) ||
       !positiveFinite(d.max_wheel_speed_rad_s))
-    problems.push_back("robot radius_m and drive wheel_radius_m, wheel_separation_m, max_wheel_speed_rad_s must be > 0");
+    problems.push_back(
+        "robot radius_m and drive wheel_radius_m, wheel_separation_m, max_wheel_speed_rad_s must be > 0");
   if (!problems.empty())
   {
     std::string what = "invalid ApfParams:";

@@ -115,7 +115,8 @@ std::vector<std::string> FrameDiagnostics::describe() const
   if (memory_reset) s.push_back("sensor frame stamp went backwards; temporal memory cleared");
   if (odom_jump) s.push_back("odometry jumped between frames; the still-person memory was cleared");
   for (int i = 0; i < 32; ++i)
-    if (sonar_fault_mask & (1u << i)) s.push_back("sonar " + std::to_string(i) + " reading is invalid (fault, NaN or negative)");
+    if (sonar_fault_mask & (1u << i))
+      s.push_back("sonar " + std::to_string(i) + " reading is invalid (fault, NaN or negative)");
   for (int j = 0; j < 32; ++j)
     if (pir_fault_mask & (1u << j)) s.push_back("PIR " + std::to_string(j) + " is flagged invalid");
   if (total_conflict_zones > 0)
@@ -688,7 +689,8 @@ void FusionCycle::fuse(const SensorFrame& frame, FusionOutput& out)
 
     if (temporal)
     {
-      const MassFunction evidence = discount(c.mass, conflictReliability(c.conflict, params_.decision.conflict_threshold));
+      const MassFunction evidence =
+          discount(c.mass, conflictReliability(c.conflict, params_.decision.conflict_threshold));
       const Combination t = combine(discount(mem.mass, memory_alpha), evidence, params_.rule);
       ze.memory_conflict = t.conflict;
       // Total conflict with the memory can only follow dt = 0: the newer evidence wins.

@@ -136,9 +136,9 @@ private:
     const sim::LatencyStats c = sim::latencyStats(cmd_ms);
     char text[512];
     std::snprintf(text, sizeof(text),
-                  "bench_latency: %zu frames  LCM SENSOR_FRAME -> ROS sensor_frame: p50 %.3f ms, p99 %.3f ms, max %.3f ms"
-                  " (%d lost)\nbench_latency: %zu commands ROS cmd_vel -> LCM MOTOR_COMMAND: p50 %.3f ms, p99 %.3f ms,"
-                  " max %.3f ms (%d lost)\nbench_latency: target p99 <= 0.5 ms each way: %s",
+                  "bench_latency: %zu frames  LCM SENSOR_FRAME -> ROS sensor_frame: p50 %.3f ms, p99 %.3f ms,"
+                  " max %.3f ms (%d lost)\nbench_latency: %zu commands ROS cmd_vel -> LCM MOTOR_COMMAND: p50 %.3f ms,"
+                  " p99 %.3f ms, max %.3f ms (%d lost)\nbench_latency: target p99 <= 0.5 ms each way: %s",
                   frame_ms.size(), f.p50_ms, f.p99_ms, f.max_ms, lost_frames, cmd_ms.size(), c.p50_ms, c.p99_ms,
                   c.max_ms, lost_cmds, (f.p99_ms <= 0.5 && c.p99_ms <= 0.5) ? "met" : "NOT met");
     std::printf("%s\n", text);

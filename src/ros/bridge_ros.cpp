@@ -78,9 +78,12 @@ BridgeRos::BridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   updater_.add("lcm bridge", this, &BridgeRos::diagnose);
 
   link_ = std::make_unique<bridge::LcmLink>(params_.lcm_url);
-  link_->subscribe(channel::SENSOR_FRAME, [this](const std::string&, const uint8_t* d, size_t n) { onSensorFrame(d, n); });
-  link_->subscribe(channel::MOTOR_STATE, [this](const std::string&, const uint8_t* d, size_t n) { onMotorState(d, n); });
-  link_->subscribe(channel::HEARTBEAT_MCU, [this](const std::string&, const uint8_t* d, size_t n) { onMcuHeartbeat(d, n); });
+  link_->subscribe(channel::SENSOR_FRAME,
+                   [this](const std::string&, const uint8_t* d, size_t n) { onSensorFrame(d, n); });
+  link_->subscribe(channel::MOTOR_STATE,
+                   [this](const std::string&, const uint8_t* d, size_t n) { onMotorState(d, n); });
+  link_->subscribe(channel::HEARTBEAT_MCU,
+                   [this](const std::string&, const uint8_t* d, size_t n) { onMcuHeartbeat(d, n); });
   link_->start();
 
   // The callbacks below send on link_, so they start after it exists: the
@@ -127,7 +130,8 @@ void BridgeRos::onSensorFrame(const uint8_t* data, size_t size)
     const double frame_time_s = 1e-6 * static_cast<double>(frame.utime);
     if (check.usable) peer_now_s_ = std::max(peer_now_s_, frame_time_s);
     if (check.usable) commander_->sensorFrame(frame.seq, watchdogNow(), frame_time_s);
-    if (check.problems) last_problem_ = "frame " + std::to_string(frame.seq) + ": " + bridge::describeProblems(check.problems);
+    if (check.problems)
+      last_problem_ = "frame " + std::to_string(frame.seq) + ": " + bridge::describeProblems(check.problems);
     if (!check.usable) ROS_WARN_STREAM_THROTTLE(1.0, "SENSOR_FRAME " << frame.seq << " rejected: " << check.reason);
     ++frames_published_;
   }
@@ -275,7 +279,8 @@ void BridgeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   const double now_s = steadyNow();
   const uint32_t reasons = commander_->stopReasons(watchdogNow());
   const bool motor_silent = last_motor_state_s_ < 0.0 || now_s - last_motor_state_s_ > params_.motor_state_timeout_s;
-  const bool mcu_silent = last_mcu_heartbeat_s_ < 0.0 || now_s - last_mcu_heartbeat_s_ > params_.mcu_heartbeat_timeout_s;
+  const bool mcu_silent =
+      last_mcu_heartbeat_s_ < 0.0 || now_s - last_mcu_heartbeat_s_ > params_.mcu_heartbeat_timeout_s;
   if (!link_->healthy())
     status.summary(DiagnosticStatus::ERROR, "LCM link failed");
   else if (reasons & (bridge::SENSOR_TIMEOUT | bridge::MOTOR_FAULT))

@@ -102,8 +102,10 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
   status_sub_ = nh_.subscribe("navigation_status", 10, &SimRos::onStatus, this);
 
   link_ = std::make_unique<bridge::LcmLink>(options_.lcm_url);
-  link_->subscribe(channel::MOTOR_COMMAND, [this](const std::string&, const uint8_t* d, size_t n) { onMotorCommand(d, n); });
-  link_->subscribe(channel::HEARTBEAT_HOST, [this](const std::string&, const uint8_t* d, size_t n) { onHeartbeat(d, n); });
+  link_->subscribe(channel::MOTOR_COMMAND,
+                   [this](const std::string&, const uint8_t* d, size_t n) { onMotorCommand(d, n); });
+  link_->subscribe(channel::HEARTBEAT_HOST,
+                   [this](const std::string&, const uint8_t* d, size_t n) { onHeartbeat(d, n); });
   link_->start(10);
   ROS_INFO_STREAM("simulator: scenario '" << scenario_.name << "' (" << options_.scenario_file << "), "
                                           << options_.time_mode << ", LCM " << options_.lcm_url);
@@ -209,7 +211,8 @@ std::vector<std::string> SimRos::unconnectedStackInputs() const
   client.close();
   if (!ok) return {"no getBusInfo from " + node};
   std::vector<std::string> chain;
-  for (const char* topic : {"sensor_frame", "odom", "human_zones", "cmd_vel"}) chain.push_back(ros::names::resolve(topic));
+  for (const char* topic : {"sensor_frame", "odom", "human_zones", "cmd_vel"})
+    chain.push_back(ros::names::resolve(topic));
   return topicsWithoutInbound(info, chain);
 }
 

@@ -213,7 +213,8 @@ struct Renderer::Impl
           polyline(pts, true, bgr(SONAR_EDGE), 1);
         }
         else
-          polyline(sector(o, a0, a1, 0.0, c.max_range_m), true, bgr(st == SonarStatus::FAULT ? SONAR_FAULT : SONAR_EDGE), 1);
+          polyline(sector(o, a0, a1, 0.0, c.max_range_m), true,
+                   bgr(st == SonarStatus::FAULT ? SONAR_FAULT : SONAR_EDGE), 1);
       }
   }
 

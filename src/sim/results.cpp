@@ -84,13 +84,14 @@ std::vector<std::string> checkExpectations(const ExpectSpec& x, const RunMetrics
   if (x.reach_goal && !m.reached_goal)
     f.push_back("reach_goal: the goal was not reached (closest " + fixed2(m.min_goal_distance_m) + " m)");
   if (x.max_time_s && m.reached_goal && m.time_to_goal_s > *x.max_time_s)
-    f.push_back("max_time_s: reached after " + fixed2(m.time_to_goal_s) + " s > " + fixed2(*x.max_time_s) + " s (over by " +
-                fixed2(m.time_to_goal_s - *x.max_time_s) + " s)");
+    f.push_back("max_time_s: reached after " + fixed2(m.time_to_goal_s) + " s > " + fixed2(*x.max_time_s) +
+                " s (over by " + fixed2(m.time_to_goal_s - *x.max_time_s) + " s)");
   if (x.human_contacts && m.human_contacts > *x.human_contacts)
     f.push_back("human_contacts: " + std::to_string(m.human_contacts) + " > " + std::to_string(*x.human_contacts));
   if (x.min_human_clearance_m && m.min_human_clearance_m < *x.min_human_clearance_m)
-    f.push_back("min_human_clearance_m: " + fixed2(m.min_human_clearance_m) + " m < " + fixed2(*x.min_human_clearance_m) +
-                " m (short by " + fixed2(*x.min_human_clearance_m - m.min_human_clearance_m) + " m)");
+    f.push_back("min_human_clearance_m: " + fixed2(m.min_human_clearance_m) + " m < " +
+                fixed2(*x.min_human_clearance_m) + " m (short by " +
+                fixed2(*x.min_human_clearance_m - m.min_human_clearance_m) + " m)");
   if (x.max_obstacle_contacts && m.obstacle_contacts > *x.max_obstacle_contacts)
     f.push_back("max_obstacle_contacts: " + std::to_string(m.obstacle_contacts) + " > " +
                 std::to_string(*x.max_obstacle_contacts));
@@ -141,7 +142,8 @@ std::string toJson(const RunResult& r)
   {
     const DetectionCounts& d = *r.detection;
     s += ", \"detection\": {\"zone_frames\": " + std::to_string(d.zone_frames) + ", \"tp\": " + std::to_string(d.tp) +
-         ", \"fp\": " + std::to_string(d.fp) + ", \"fn\": " + std::to_string(d.fn) + ", \"tn\": " + std::to_string(d.tn) + "}";
+         ", \"fp\": " + std::to_string(d.fp) + ", \"fn\": " + std::to_string(d.fn) +
+         ", \"tn\": " + std::to_string(d.tn) + "}";
   }
   else
     s += ", \"detection\": null";

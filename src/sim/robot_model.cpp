@@ -83,7 +83,10 @@ void RobotModel::step(double dt_s, int64_t now_us)
 
 double RobotModel::linearSpeed() const { return 0.5 * drive_.wheel_radius_m * (omega_[0] + omega_[1]); }
 
-double RobotModel::yawRate() const { return drive_.wheel_radius_m * (omega_[1] - omega_[0]) / drive_.wheel_separation_m; }
+double RobotModel::yawRate() const
+{
+  return drive_.wheel_radius_m * (omega_[1] - omega_[0]) / drive_.wheel_separation_m;
+}
 
 void RobotModel::resetEncoders(int32_t left_ticks, int32_t right_ticks)
 {

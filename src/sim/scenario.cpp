@@ -273,7 +273,8 @@ std::vector<std::string> Scenario::validate(double robot_radius_m) const
   // Returns "obstacles[j] (type)" of the first obstacle a disc overlaps, or "".
   auto overlapping = [this](const Vec2& c, double r) -> std::string {
     for (size_t j = 0; j < obstacles.size(); ++j)
-      if (obstacleDistance(obstacles[j], c) < r) return index("obstacles", j) + " (" + typeName(obstacles[j].type) + ")";
+      if (obstacleDistance(obstacles[j], c) < r)
+        return index("obstacles", j) + " (" + typeName(obstacles[j].type) + ")";
     return "";
   };
 
@@ -283,7 +284,8 @@ std::vector<std::string> Scenario::validate(double robot_radius_m) const
     const std::string k = index("humans", i);
     const bool radius_ok = std::isfinite(hu.radius_m) && hu.radius_m > 0.0 && hu.radius_m <= 1.0;
     need(radius_ok, k + ".radius: must be in (0, 1] m");
-    need(std::isfinite(hu.speed_m_s) && hu.speed_m_s >= 0.0 && hu.speed_m_s <= 3.0, k + ".speed: must be in [0, 3] m/s");
+    need(std::isfinite(hu.speed_m_s) && hu.speed_m_s >= 0.0 && hu.speed_m_s <= 3.0,
+         k + ".speed: must be in [0, 3] m/s");
     need(std::isfinite(hu.pause_s) && hu.pause_s >= 0.0, k + ".pause_s: must be >= 0 s");
     const double r = radius_ok ? hu.radius_m : 0.0;
     if (!inside(hu.start_m, r))
@@ -307,7 +309,8 @@ std::vector<std::string> Scenario::validate(double robot_radius_m) const
       e.push_back("robot.start: the robot body (radius " + fmt(robot_radius_m) + " m) overlaps " + o);
     for (size_t i = 0; i < humans.size(); ++i)
       if ((humans[i].start_m - rs).norm() < humans[i].radius_m + robot_radius_m)
-        e.push_back("robot.start: the robot body (radius " + fmt(robot_radius_m) + " m) overlaps " + index("humans", i));
+        e.push_back("robot.start: the robot body (radius " + fmt(robot_radius_m) + " m) overlaps " +
+                    index("humans", i));
   }
 
   if (!inside(goal_m, 0.0))
@@ -327,7 +330,8 @@ std::vector<std::string> Scenario::validate(double robot_radius_m) const
   need(!x.human_contacts || *x.human_contacts >= 0, "expect.human_contacts: must be >= 0");
   need(!x.max_obstacle_contacts || *x.max_obstacle_contacts >= 0, "expect.max_obstacle_contacts: must be >= 0");
   need(!x.min_human_clearance_m || *x.min_human_clearance_m >= 0.0, "expect.min_human_clearance_m: must be >= 0 m");
-  need(!x.min_obstacle_clearance_m || *x.min_obstacle_clearance_m >= 0.0, "expect.min_obstacle_clearance_m: must be >= 0 m");
+  need(!x.min_obstacle_clearance_m || *x.min_obstacle_clearance_m >= 0.0,
+       "expect.min_obstacle_clearance_m: must be >= 0 m");
   need(!x.max_time_near_human_s || *x.max_time_near_human_s >= 0.0, "expect.max_time_near_human_s: must be >= 0 s");
   need(!x.max_stall_s || *x.max_stall_s >= 0.0, "expect.max_stall_s: must be >= 0 s");
   need(!x.max_fault_stop_s || *x.max_fault_stop_s >= 0.0, "expect.max_fault_stop_s: must be >= 0 s");

@@ -57,7 +57,8 @@ std::vector<std::string> EncoderParams::validate() const
 std::vector<std::string> DriverParams::validate() const
 {
   std::vector<std::string> e;
-  check(nonNegative(lag_time_constant_s) && lag_time_constant_s <= 10.0, "lag_time_constant_s: must be in [0, 10] s", e);
+  check(nonNegative(lag_time_constant_s) && lag_time_constant_s <= 10.0,
+        "lag_time_constant_s: must be in [0, 10] s", e);
   check(default_timeout_ms > 0, "default_timeout_ms: must be > 0", e);
   return e;
 }
@@ -82,7 +83,8 @@ std::vector<std::string> SimParams::validate() const
   check(tick_us > 0, "tick_us: must be > 0", e);
   if (tick_us > 0)
   {
-    check(sensor_period_us > 0 && sensor_period_us % tick_us == 0, "sensor_period_us: must be a positive multiple of tick_us", e);
+    check(sensor_period_us > 0 && sensor_period_us % tick_us == 0,
+          "sensor_period_us: must be a positive multiple of tick_us", e);
     check(motor_state_period_us > 0 && motor_state_period_us % tick_us == 0,
           "motor_state_period_us: must be a positive multiple of tick_us", e);
     check(trajectory_period_us > 0 && trajectory_period_us % tick_us == 0,

@@ -125,7 +125,8 @@ void Simulator::tick()
     const Vec2 d = c - h.position_m;
     const double n = d.norm();
     const double overlap = rr + h.radius_m - n;
-    if (overlap > 0.0) c += overlap * (n > 0.0 ? Vec2(d / n) : Vec2(std::cos(pose.yaw_rad + PI), std::sin(pose.yaw_rad + PI)));
+    if (overlap > 0.0)
+      c += overlap * (n > 0.0 ? Vec2(d / n) : Vec2(std::cos(pose.yaw_rad + PI), std::sin(pose.yaw_rad + PI)));
   }
   world_.resolveStatic(c, rr);
   pose.x_m = c.x();

@@ -196,7 +196,8 @@ int main(int argc, char** argv)
   for (int i = 0; i < samples; ++i)
   {
     const auto start = Clock::now();
-    for (int k = 0; k < COMBINE_BATCH; ++k) sink += hfr::evidence::combineDempster(a[k], b[k]).mass.mass(hfr::evidence::HUMAN);
+    for (int k = 0; k < COMBINE_BATCH; ++k)
+      sink += hfr::evidence::combineDempster(a[k], b[k]).mass.mass(hfr::evidence::HUMAN);
     const auto stop = Clock::now();
     combine_ns[i] = std::chrono::duration<double, std::nano>(stop - start).count() / COMBINE_BATCH;
   }

@@ -145,8 +145,8 @@ int main(int argc, char** argv)
     else
     {
       std::fprintf(stderr,
-                   "usage: bench_sim [--scenario FILE] [--budget SECONDS] [--fps FPS] [--ppm PX_PER_M] [--video FILE.avi] "
-                   "[--snapshot FILE.png]\n");
+                   "usage: bench_sim [--scenario FILE] [--budget SECONDS] [--fps FPS] [--ppm PX_PER_M] "
+                   "[--video FILE.avi] [--snapshot FILE.png]\n");
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
@@ -187,8 +187,8 @@ int main(int argc, char** argv)
   const Figures video = measure(scenario, robot, &renderer, fps, budget_s);
   renderer.closeVideo();
   print("video", video, 100.0);
-  std::printf("%-9s %dx%d px MJPG at %.0f frames per sim second -> %s%s\n", "", renderer.width(), renderer.height(), fps,
-              video_file.c_str(), keep ? "" : " (deleted)");
+  std::printf("%-9s %dx%d px MJPG at %.0f frames per sim second -> %s%s\n", "", renderer.width(), renderer.height(),
+              fps, video_file.c_str(), keep ? "" : " (deleted)");
   if (!snapshot_file.empty() && renderer.writePng(snapshot_file))
     std::printf("%-9s last frame -> %s\n", "", snapshot_file.c_str());
   if (!keep) std::remove(video_file.c_str());

@@ -118,7 +118,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   hfr::Pose2 before = odom.pose();
   bridge::OdomUpdate u = odom.update(s.left_ticks, s.right_ticks, s.utime);
   checkOdometry(odom, u, before);
-  const int64_t later = s.utime <= std::numeric_limits<int64_t>::max() - FOLLOW_UP_US ? s.utime + FOLLOW_UP_US : s.utime;
+  const int64_t later =
+      s.utime <= std::numeric_limits<int64_t>::max() - FOLLOW_UP_US ? s.utime + FOLLOW_UP_US : s.utime;
   before = odom.pose();
   u = odom.update(addTicks(s.left_ticks, 5), addTicks(s.right_ticks, -5), later);
   checkOdometry(odom, u, before);

@@ -13,7 +13,10 @@ constexpr int REPLAY_PIRS = 4;
 constexpr int32_t REPLAY_TICKS_PER_STATE = 20;  // both wheels, per 20 ms motor state
 
 /// Range of sonar @p i in frame @p k [m] (sonar 7 never echoes).
-inline float replayRange(int32_t k, int i) { return 0.5f + 0.25f * static_cast<float>(i) + 0.001f * static_cast<float>(k % 100); }
+inline float replayRange(int32_t k, int i)
+{
+  return 0.5f + 0.25f * static_cast<float>(i) + 0.001f * static_cast<float>(k % 100);
+}
 
 inline void replayFrame(int32_t k, hfr_lcm::sensor_frame_t& f)
 {

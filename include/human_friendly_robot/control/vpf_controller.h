@@ -58,7 +58,8 @@ enum class VpfCase : uint8_t
 /// The velocity terms of one step, in base_link [m/s]. Suppressed terms are zero.
 struct VpfTerms
 {
-  Vec2 v_a = Vec2::Zero();          ///< V_a, eq. 7 (zero while escaping; cut toward humans by governor.shape_attraction)
+  /// V_a, eq. 7 (zero while escaping; cut toward humans by governor.shape_attraction)
+  Vec2 v_a = Vec2::Zero();
   Vec2 v_rep = Vec2::Zero();        ///< V_rep, eq. 8 (after GNRON scaling)
   Vec2 v_rep_human = Vec2::Zero();  ///< V_rephuman, eq. 9 (summed over distinct people with field.sum_human_terms)
   Vec2 v_rot = Vec2::Zero();        ///< V_rot, eq. 10 (after GNRON scaling)

@@ -227,7 +227,8 @@ private:
   double odom_cos_ = 1.0, odom_sin_ = 0.0; ///< this frame's odom yaw (when valid), for echoArc and holdEcho
   std::vector<uint8_t> pir_explained_;
   std::vector<uint8_t> zone_moving_;
-  std::vector<int> pir_known_humans_;   ///< echo zones in each PIR's view decided HUMAN last frame (explain_by_known_human)
+  /// Echo zones in each PIR's view decided HUMAN last frame (explain_by_known_human).
+  std::vector<int> pir_known_humans_;
   std::vector<int> pir_new_echoes_;     ///< echo zones in each PIR's view that began with or after its firing
   std::vector<double> pir_since_s_;     ///< when each PIR's current firing began [s]
   std::vector<double> pir_last_fired_s_;

@@ -20,10 +20,12 @@ struct SonarModelParams
   int rays_per_beam = 7;                  ///< rays spread evenly across the beam width, >= 1 (1 = axis only)
   double noise_sigma_m = 0.01;            ///< Gaussian range noise [m], >= 0
   double dropout_probability = 0.01;      ///< per reading, a lost measurement, [0, 1]
-  SonarStatus dropout_status = SonarStatus::NO_ECHO;  ///< what a dropout reports: NO_ECHO or FAULT (`no_echo` | `fault`)
+  /// what a dropout reports: NO_ECHO or FAULT (`no_echo` | `fault`)
+  SonarStatus dropout_status = SonarStatus::NO_ECHO;
   bool specular_miss = false;             ///< a hard surface hit at grazing incidence returns no echo
   double specular_max_incidence_rad = 1.22;  ///< incidence beyond this is lost when specular_miss [rad], (0, pi/2]
-  double period_s = 0.05;                 ///< firing period [s], a multiple of the sensor frame period; frames in between repeat the last reading
+  /// firing period [s], a multiple of the sensor frame period; frames in between repeat the last reading
+  double period_s = 0.05;
 
   std::vector<std::string> validate() const;
 };
@@ -32,14 +34,18 @@ struct SonarModelParams
 /// range) comes from RobotConfig::pirs.
 struct PirModelParams
 {
-  double detection_probability = 0.9;     ///< per frame, a moving warm body in view triggers (paper: ~10 % misses), [0, 1]
+  /// per frame, a moving warm body in view triggers (paper: ~10 % misses), [0, 1]
+  double detection_probability = 0.9;
   double motion_threshold_m_s = 0.1;      ///< a body slower than this is invisible [m/s], >= 0
-  bool relative_motion = false;           ///< true: speed relative to the moving sensor; false: ground speed of the body
+  /// true: speed relative to the moving sensor; false: ground speed of the body
+  bool relative_motion = false;
   double heat_trigger_probability = 0.3;  ///< per frame and heat source in view, a false trigger, [0, 1]
   double spurious_probability = 0.0;      ///< per frame, a trigger from nothing at all, [0, 1]
-  double hold_s = 0.0;                    ///< output stays triggered this long after the last trigger [s], >= 0 (0 = frame by frame)
+  /// output stays triggered this long after the last trigger [s], >= 0 (0 = frame by frame)
+  double hold_s = 0.0;
   bool line_of_sight = true;              ///< static obstacles and walls hide bodies and heat sources
-  double warmup_s = 0.0;                  ///< after start, PIRs report nothing and the MCU sets mcu::PIR_WARMUP [s], >= 0
+  /// after start, PIRs report nothing and the MCU sets mcu::PIR_WARMUP [s], >= 0
+  double warmup_s = 0.0;
 
   std::vector<std::string> validate() const;
 };
@@ -47,8 +53,10 @@ struct PirModelParams
 /// Encoders and wheel-ground contact (scenario key `sensors.encoders`).
 struct EncoderParams
 {
-  double noise_ticks = 0.0;               ///< Gaussian noise on each reported tick count [ticks], >= 0 (not accumulated)
-  double wheel_slip_sigma = 0.0;          ///< per tick, the ground moves (1 + N(0, sigma)) x the wheel rim, >= 0 (odometry drift)
+  /// Gaussian noise on each reported tick count [ticks], >= 0 (not accumulated)
+  double noise_ticks = 0.0;
+  /// per tick, the ground moves (1 + N(0, sigma)) x the wheel rim, >= 0 (odometry drift)
+  double wheel_slip_sigma = 0.0;
   double speed_noise_rad_s = 0.0;         ///< Gaussian noise on the reported wheel speeds [rad/s], >= 0
 
   std::vector<std::string> validate() const;
@@ -57,7 +65,8 @@ struct EncoderParams
 /// Motor driver model (scenario key `driver`). Limits come from RobotConfig::drive.
 struct DriverParams
 {
-  double lag_time_constant_s = 0.0;       ///< first-order lag of the wheel speed towards the command [s], >= 0 (0 = none; the acceleration limit always applies)
+  /// first-order lag of the wheel speed towards the command [s], >= 0 (0 = none; the acceleration limit always applies)
+  double lag_time_constant_s = 0.0;
   int default_timeout_ms = 250;           ///< used when a command's timeout_ms <= 0 [ms], > 0
 
   std::vector<std::string> validate() const;

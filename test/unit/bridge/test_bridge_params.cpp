@@ -79,10 +79,11 @@ TEST(BridgeParams, OtherProvidersNeedNoTtl)
   EXPECT_TRUE(mentions(p.validate(), "lcm_url must not be empty"));
 }
 
-// Regression (fixed; found by the fuzz targets and review) (motor_commander.cpp, BridgeParams::validate, the ttl check): it looked for
-// the substring "ttl=0", but LCM reads the value with strtol(value, &end, 0), so
-// "ttl=01" (octal 1), "ttl=0x1" and "ttl=05" pass validation and give a TTL > 0:
-// multicast may leave the host.
+// Regression (fixed; found by the fuzz targets and review)
+// (motor_commander.cpp, BridgeParams::validate, the ttl check): it looked for
+// the substring "ttl=0", but LCM reads the value with strtol(value, &end, 0),
+// so "ttl=01" (octal 1), "ttl=0x1" and "ttl=05" pass validation and give a
+// TTL > 0: multicast may leave the host.
 TEST(BridgeParams, UdpmUrlWithANonZeroTtlSpelledWithZeroIsRefused)
 {
   for (const char* url : {"udpm://239.255.76.67:7667?ttl=01", "udpm://239.255.76.67:7667?ttl=0x1",

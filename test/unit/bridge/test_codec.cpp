@@ -372,9 +372,10 @@ TEST(Codec, HeartbeatWithEmptyAndLongNamesRoundTrips)
   }
 }
 
-// Regression (fixed; found by the fuzz targets and review) (codec.cpp, toLcm(const Heartbeat&) / encodeAs): a name with an embedded
-// NUL is sized by name.size() but written by LCM as strlen + 1, so encode()
-// returns a payload with stray trailing zero bytes that decode() refuses.
+// Regression (fixed; found by the fuzz targets and review) (codec.cpp,
+// toLcm(const Heartbeat&) / encodeAs): a name with an embedded NUL is sized by
+// name.size() but written by LCM as strlen + 1, so encode() returns a payload
+// with stray trailing zero bytes that decode() refuses.
 TEST(Codec, HeartbeatNameWithNulReencodesDecodably)
 {
   Heartbeat in = sampleHeartbeat();
@@ -523,10 +524,11 @@ TEST(Codec, DecodeRefusesBadHeartbeatNameLengths)
   }
 }
 
-// Regression (fixed; found by the fuzz targets and review) (codec.cpp, decode(Heartbeat) via lcm-gen's heartbeat_t::_decodeNoHash):
-// a name length of INT32_MIN passes the generated `len > maxlen - pos` check,
-// then `len - 1` overflows (UB) to INT32_MAX and name.assign() copies 2 GiB from
-// the small buffer: a heap over-read / crash from one bad packet. Found by
+// Regression (fixed; found by the fuzz targets and review) (codec.cpp,
+// decode(Heartbeat) via lcm-gen's heartbeat_t::_decodeNoHash): a name length of
+// INT32_MIN passes the generated `len > maxlen - pos` check, then `len - 1`
+// overflows (UB) to INT32_MAX and name.assign() copies 2 GiB from the small
+// buffer: a heap over-read / crash from one bad packet. Found by
 // fuzz_heartbeat. Disabled because it crashes the test binary.
 TEST(Codec, DecodeRefusesMostNegativeHeartbeatNameLength)
 {

@@ -260,9 +260,10 @@ TEST(FrameValidator, LostFramesAccumulateInTheCounters)
   EXPECT_EQ(v.counters().frames, 4u);
 }
 
-// Regression (fixed; found by the fuzz targets and review) (frame_validator.cpp, the SEQ_GAP branch): the gap is computed in int64
-// but stored with static_cast<int32_t>, so a gap above INT32_MAX comes out
-// negative (here -2) while counters().lost_frames adds the true value.
+// Regression (fixed; found by the fuzz targets and review)
+// (frame_validator.cpp, the SEQ_GAP branch): the gap is computed in int64 but
+// stored with static_cast<int32_t>, so a gap above INT32_MAX comes out negative
+// (here -2) while counters().lost_frames adds the true value.
 TEST(FrameValidator, HugeSeqGapNeverReportsNegativeLostFrames)
 {
   bridge::FrameValidator v(robot());
@@ -350,7 +351,8 @@ TEST(FrameValidator, ClockProblemsAreCounted)
   EXPECT_EQ(v.counters().clock_problems, 2u);
 }
 
-// Regression (fixed; found by the fuzz targets and review) (frame_validator.cpp:106, and odometry.cpp:41 likewise): `f.utime -
+// Regression (fixed; found by the fuzz targets and review)
+// (frame_validator.cpp:106, and odometry.cpp:41 likewise): `f.utime -
 // last_utime_` is int64 subtraction on wire values and overflows (UB, found by
 // fuzz_sensor_frame); in practice it wraps, so a clock that steps back to
 // INT64_MIN reads as a forward jump.

@@ -202,10 +202,10 @@ TEST(Odometry, TimeThatDoesNotAdvanceMovesThePoseButKeepsTheTwist)
   EXPECT_NEAR(odom.twist().v_m_s, metres(10) / STEP_S, TWIST_TOL);
 }
 
-// Regression (fixed; found by the fuzz targets and review) (odometry.cpp:41): `utime - last_utime_` is int64 subtraction on wire
-// values and overflows (UB, found by fuzz_motor_state); in practice it wraps,
-// so a driver clock going from INT64_MAX to INT64_MIN + 1 reads as +2 us and
-// the sample is taken as OK.
+// Regression (fixed; found by the fuzz targets and review) (odometry.cpp:41):
+// `utime - last_utime_` is int64 subtraction on wire values and overflows (UB,
+// found by fuzz_motor_state); in practice it wraps, so a driver clock going
+// from INT64_MAX to INT64_MIN + 1 reads as +2 us and the sample is taken as OK.
 TEST(Odometry, ClockWrappingAtTheInt64LimitsIsBadTime)
 {
   bridge::Odometry odom(drive());

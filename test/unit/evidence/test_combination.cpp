@@ -274,7 +274,8 @@ TEST(Unit, ConjunctiveKeepsConflictOnEmptySet)
 {
   // m1(H) = 0.6, m1(Theta) = 0.4; m2(F) = 0.5, m2(Theta) = 0.5:
   // empty = 0.6 * 0.5 = 0.3; H = 0.3; F = 0.2; Theta = 0.2.
-  const Masses raw = conjunctive(make({{HUMAN, 0.6}, {THETA, 0.4}}).masses(), make({{FREE, 0.5}, {THETA, 0.5}}).masses());
+  const Masses raw =
+      conjunctive(make({{HUMAN, 0.6}, {THETA, 0.4}}).masses(), make({{FREE, 0.5}, {THETA, 0.5}}).masses());
   EXPECT_NEAR(raw[EMPTY], 0.3, EXACT);
   EXPECT_NEAR(raw[HUMAN], 0.3, EXACT);
   EXPECT_NEAR(raw[FREE], 0.2, EXACT);

@@ -159,7 +159,8 @@ TEST(MotionCue, AnEchoClosingFasterThanTheRobotDrivesMoves)
         const Vec2 body(3.0 - 0.5 * k * PERIOD_S, 0.05);
         std::vector<double> ranges;
         for (const SonarConfig& s : robot.sonars)
-          ranges.push_back(person ? rangeToDisc(s, pose, body, 0.25) : rangeToWall(s, Pose2{-pose.y_m, pose.x_m, PI / 2.0}, 3.0));
+          ranges.push_back(person ? rangeToDisc(s, pose, body, 0.25)
+                                  : rangeToWall(s, Pose2{-pose.y_m, pose.x_m, PI / 2.0}, 3.0));
         ASSERT_TRUE(std::isfinite(ranges[0]));
         ranges[0] += noise(rng);
         cue.update(k * PERIOD_S, true, pose, read(robot, ranges));

@@ -26,7 +26,10 @@ uint32_t u32At(const std::vector<unsigned char>& b, size_t pos)
   return b[pos] | (b[pos + 1] << 8) | (b[pos + 2] << 16) | (static_cast<uint32_t>(b[pos + 3]) << 24);
 }
 
-std::string fourccAt(const std::vector<unsigned char>& b, size_t pos) { return std::string(b.begin() + pos, b.begin() + pos + 4); }
+std::string fourccAt(const std::vector<unsigned char>& b, size_t pos)
+{
+  return std::string(b.begin() + pos, b.begin() + pos + 4);
+}
 
 size_t find(const std::vector<unsigned char>& b, const std::string& tag)
 {

@@ -156,7 +156,8 @@ TEST(RobotModel, EncodersCountTicksAndWrapAtInt32)
   EXPECT_GT(s.right_ticks, 0) << "backward count wrapped past INT32_MIN";
   // Differences taken modulo 2^32 recover the true rotation.
   const int32_t dl = static_cast<int32_t>(static_cast<uint32_t>(s.left_ticks) - static_cast<uint32_t>(INT32_MAX - 100));
-  const int32_t dr = static_cast<int32_t>(static_cast<uint32_t>(s.right_ticks) - static_cast<uint32_t>(INT32_MIN + 100));
+  const int32_t dr =
+      static_cast<int32_t>(static_cast<uint32_t>(s.right_ticks) - static_cast<uint32_t>(INT32_MIN + 100));
   const double wheel_rad = 10.0 * 0.5 + 0.5 * 10.0 * 0.5;  // 1 s with the 0.5 s ramp
   const double ticks = wheel_rad * rc.drive.ticks_per_rev / (2.0 * PI);
   EXPECT_NEAR(dl, ticks, 1.0);

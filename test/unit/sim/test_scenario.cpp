@@ -137,7 +137,8 @@ TEST(ScenarioLoader, ReadsEveryKey)
 TEST(ScenarioLoader, OptionalBlocksTakeDefaults)
 {
   const Scenario s = parseScenario(
-      YAML::Load("{name: m, duration_s: 5, world: {size: [4, 4]}, robot: {start: [1, 1, 0]}, goal: [3, 3]}"), "min.yaml");
+      YAML::Load("{name: m, duration_s: 5, world: {size: [4, 4]}, robot: {start: [1, 1, 0]}, goal: [3, 3]}"),
+      "min.yaml");
   EXPECT_TRUE(s.humans.empty());
   EXPECT_FALSE(s.expect.reach_goal);
   EXPECT_FALSE(s.expect.max_time_s.has_value());
@@ -194,7 +195,8 @@ TEST(ScenarioLoader, OutOfRangeValuesAreNamed)
   e = errorsOf(edit("pir:", "  pir: {detection_probability: 1.5}"));
   EXPECT_NE(e.find("bad.yaml: sensors.pir.detection_probability: must be in [0, 1]"), std::string::npos) << e;
   e = errorsOf(edit("sonar:", "  sonar: {dropout_status: maybe}"));
-  EXPECT_NE(e.find("bad.yaml: sensors.sonar.dropout_status: must be no_echo or fault, got 'maybe'"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.yaml: sensors.sonar.dropout_status: must be no_echo or fault, got 'maybe'"), std::string::npos)
+      << e;
   e = errorsOf(edit("max_time_s:", "  max_time_s: 99"));
   EXPECT_NE(e.find("bad.yaml: expect.max_time_s: must not exceed duration_s (30 s)"), std::string::npos) << e;
   e = errorsOf(edit("goal:", "goal: [4.0, 1.2]"));
@@ -206,7 +208,8 @@ TEST(ScenarioLoader, OutOfRangeValuesAreNamed)
 TEST(ScenarioLoader, OverlappingStartsAreNamed)
 {
   std::string e = errorsOf(edit("start: \\[1.0", "  start: [2.0, 1.4, 0.0]"));
-  EXPECT_NE(e.find("bad.yaml: robot.start: the robot body (radius 0.2 m) overlaps obstacles[0] (box)"), std::string::npos)
+  EXPECT_NE(e.find("bad.yaml: robot.start: the robot body (radius 0.2 m) overlaps obstacles[0] (box)"),
+            std::string::npos)
       << e;
   e = errorsOf(edit("start: \\[1.0", "  start: [5.7, 3.0, 0.0]"));
   EXPECT_NE(e.find("bad.yaml: robot.start: the robot body (radius 0.2 m) overlaps humans[0]"), std::string::npos) << e;
@@ -241,7 +244,8 @@ TEST(ScenarioLoader, FileProblemsNameTheFile)
   }
   catch (const config::ConfigError& e)
   {
-    EXPECT_NE(std::string(e.what()).find(file + ": humans[0].speed: must be in [0, 3] m/s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file + ": humans[0].speed: must be in [0, 3] m/s"), std::string::npos)
+        << e.what();
   }
   {
     std::ofstream out(file);
