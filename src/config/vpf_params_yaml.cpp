@@ -121,6 +121,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("min_track_age_s", q.min_track_age_s);
   w.get("max_speed_m_s", q.max_speed_m_s);
   w.get("body_radius_m", q.body_radius_m);
+  w.get("arrived_only", q.arrived_only);
   w.get("fit_window_s", q.fit_window_s);
   w.get("min_walker_speed_m_s", q.min_walker_speed_m_s);
   w.get("horizon_s", q.horizon_s);

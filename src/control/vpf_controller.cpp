@@ -371,7 +371,8 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
                        nearestValid(perception.nearest_obstacle);
   for (const ZoneReport& z : perception.zones) perception_ok = perception_ok && zoneValuesValid(z);
   if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
-  if (params_.prediction.enabled && !has_walker_override_) walkers_.update(state.pose, perception, now_s);
+  // Also under an override: hfr_run's --walker-truth=matched* corrects the tracker's own tracks.
+  if (params_.prediction.enabled) walkers_.update(state.pose, perception, now_s);
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
   const Perception& p = params_.still_person_margin_m >= 0.0 ? stillPeopleAsObstacles(perception) : perception;

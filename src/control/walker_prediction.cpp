@@ -84,7 +84,7 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
   echoes_.clear();
   for (const ZoneReport& z : perception.zones)
   {
-    if (z.decision != ZoneClass::HUMAN || z.planar || !z.arrived || !(z.range_m < INF) ||
+    if (z.decision != ZoneClass::HUMAN || z.planar || (params_.arrived_only && !z.arrived) || !(z.range_m < INF) ||
         !std::isfinite(z.bearing_rad))
       continue;
     const Vec2 p_base = z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad));

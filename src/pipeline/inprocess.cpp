@@ -71,6 +71,37 @@ private:
 
 }  // namespace
 
+std::vector<control::WalkerTrack> matchedTracks(const std::vector<control::WalkerTrack>& tracks,
+                                                WalkerTruth::Source source,
+                                                const std::vector<sim::HumanState>& humans,
+                                                const Pose2& odom_origin)
+{
+  using Source = WalkerTruth::Source;
+  if (source != Source::MATCHED && source != Source::MATCHED_VELOCITY && source != Source::MATCHED_STATE)
+    return tracks;
+  std::vector<control::WalkerTrack> out;
+  for (control::WalkerTrack t : tracks)
+  {
+    const Vec2 world_m = odom_origin.toParent(t.position_m);
+    const sim::HumanState* nearest = nullptr;
+    double gap_m = NEAR_PERSON_M;
+    for (const sim::HumanState& h : humans)
+    {
+      const double g = (h.position_m - world_m).norm() - h.radius_m;
+      if (g <= gap_m)
+      {
+        gap_m = g;
+        nearest = &h;
+      }
+    }
+    if (!nearest) continue;  // a false track
+    if (source != Source::MATCHED) t.velocity_m_s = odom_origin.rotateToLocal(nearest->velocity_m_s);
+    if (source == Source::MATCHED_STATE) t.position_m = odom_origin.toLocal(nearest->position_m);
+    out.push_back(t);
+  }
+  return out;
+}
+
 bool echoNearPerson(const ZoneReport& zone, const Pose2& robot_pose, const sim::HumanState& person)
 {
   if (!std::isfinite(zone.range_m)) return false;
@@ -100,13 +131,27 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
   pipeline.setGoal(scenario.robot_start.toLocal(scenario.goal_m));
   sim::DetectionCounts detection;
   TruthWalkers truth(params.walker_truth, params.vpf.prediction.coast_s);
+  const bool matched = params.walker_truth.source == WalkerTruth::Source::MATCHED ||
+                       params.walker_truth.source == WalkerTruth::Source::MATCHED_VELOCITY ||
+                       params.walker_truth.source == WalkerTruth::Source::MATCHED_STATE;
+  std::vector<control::WalkerTrack> confident;
   while (!simulator.done())
   {
     const sim::StepOutput& out = simulator.runToNextSensorFrame();
     for (const MotorState& s : out.motor_states) pipeline.onMotorState(s);
     for (const McuFrame& f : out.sensor_frames)
     {
-      if (params.walker_truth.source != WalkerTruth::Source::TRACKER)
+      if (matched)
+      {
+        // The tracker's confident tracks after the last frame, corrected.
+        confident.clear();
+        const control::WalkerTracker& tracker = pipeline.vpf().walkers();
+        for (const control::WalkerTrack& t : tracker.tracks())
+          if (tracker.confident(t)) confident.push_back(t);
+        pipeline.overrideWalkers(
+            matchedTracks(confident, params.walker_truth.source, simulator.world().humans(), scenario.robot_start));
+      }
+      else if (params.walker_truth.source != WalkerTruth::Source::TRACKER)
         pipeline.overrideWalkers(truth.update(simulator, scenario.robot_start, pipeline.fusion().perception));
       if (const std::optional<MotorCommand> c = pipeline.onSensorFrame(f)) simulator.applyCommand(*c);
       const Perception& p = pipeline.fusion().perception;

@@ -6,7 +6,8 @@
 //   hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack]
 //           [--controller vpf|vpf_no_priority|apf] [--seeds N] [--results FILE]
 //           [--render FILE.avi|DIR] [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]
-//           [--walker-truth[=all|seen|trackable]] [--walker-truth-delay S]
+//           [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state]]
+//           [--walker-truth-delay S]
 //
 // --trace (in process) writes one CSV row per sensor frame: the ground truth
 // (robot pose, human positions), fusion's zone decisions (one letter per zone:
@@ -24,7 +25,10 @@
 // --walker-truth (in process, vpf/prediction enabled) gives the walker
 // prediction the simulator's people instead of its tracker's estimates: all
 // of them, those a HUMAN zone's echo saw lately (seen) or only by the echoes
-// the tracker takes (trackable), after --walker-truth-delay S [s] of sightings.
+// the tracker takes (trackable), after --walker-truth-delay S [s] of sightings;
+// or the tracker's own confident tracks near a person, without its false
+// tracks (matched), also with the person's true velocity (matched-velocity)
+// or position and velocity (matched-state), one frame late.
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -198,9 +202,11 @@ int usage(const char* why)
                "%s\nusage: hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack] [--seeds N]\n"
                "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
                "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]\n"
-               "               [--walker-truth[=all|seen|trackable]] [--walker-truth-delay S]\n"
+               "               [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state]]\n"
+               "               [--walker-truth-delay S]\n"
                "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n"
-               "estimates (all, those fusion saw as HUMAN, those by the echoes the tracker takes)\n",
+               "estimates (all, those fusion saw as HUMAN, those by the echoes the tracker takes), or its\n"
+               "tracker's tracks near a person (matched), with their velocity or position too from the simulator\n",
                why);
   return 2;
 }
@@ -296,7 +302,10 @@ int main(int argc, char** argv)
       if (from == "all") o.walker_truth.source = Source::ALL;
       else if (from == "seen") o.walker_truth.source = Source::SEEN;
       else if (from == "trackable") o.walker_truth.source = Source::TRACKABLE;
-      else return usage("--walker-truth=all|seen|trackable");
+      else if (from == "matched") o.walker_truth.source = Source::MATCHED;
+      else if (from == "matched-velocity") o.walker_truth.source = Source::MATCHED_VELOCITY;
+      else if (from == "matched-state") o.walker_truth.source = Source::MATCHED_STATE;
+      else return usage("--walker-truth=all|seen|trackable|matched|matched-velocity|matched-state");
     }
     else if (a == "--walker-truth-delay")
     {

@@ -47,6 +47,12 @@ struct PredictionParams
   /// velocity error across the line of sight 0.28 -> 0.09 m/s. 0: the
   /// alpha-beta filter alone.
   double fit_window_s = 3.0;
+  /// true: tracks start and continue only from HUMAN echoes that arrived
+  /// where the sonars had seen free space (fusion's still-person memory);
+  /// false: from every HUMAN echo off a wall line. With false, 38 % of the
+  /// moving tracks are more than 1 m from everyone, but dropping those
+  /// changes no count (docs/benchmark.md, "Fourteenth round").
+  bool arrived_only = true;
   /// A person's body is taken as a disc this wide behind their nearest echo
   /// [m], >= 0: its centre moves as they walk, the echo also as the robot
   /// moves round them.

@@ -46,6 +46,15 @@ constexpr double NEAR_PERSON_M = 0.5;
 /// WalkerTruth::Source::SEEN and of hfr_avoidability's "knew".
 bool echoNearPerson(const ZoneReport& zone, const Pose2& robot_pose, const sim::HumanState& person);
 
+/// WalkerTruth::Source::MATCHED*: of @p tracks (odom, whose origin is
+/// @p odom_origin in the world), those within NEAR_PERSON_M of some person's
+/// body rim, each corrected from the nearest such person by @p source
+/// (MATCHED: not at all). Any other source returns @p tracks as they are.
+std::vector<control::WalkerTrack> matchedTracks(const std::vector<control::WalkerTrack>& tracks,
+                                                WalkerTruth::Source source,
+                                                const std::vector<sim::HumanState>& humans,
+                                                const Pose2& odom_origin);
+
 /// Runs @p scenario to its end (goal or duration) with @p params. The goal is
 /// given in odom (the start pose). Detection counts compare every zone's
 /// decision with the ground truth; latency is absent (no transport).

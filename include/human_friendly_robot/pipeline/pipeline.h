@@ -49,6 +49,11 @@ struct WalkerTruth
     ALL = 1,        ///< every person, wherever they are
     SEEN = 2,       ///< the people a HUMAN zone's echo lay on lately (see runInProcess())
     TRACKABLE = 3,  ///< the same, counting only the echoes the tracker takes (arrived, not planar)
+    /// The tracker's own confident tracks, only those within NEAR_PERSON_M
+    /// of a person's body (no false tracks), as the tracker estimates them.
+    MATCHED = 4,
+    MATCHED_VELOCITY = 5,  ///< the same, each with its person's true velocity
+    MATCHED_STATE = 6,     ///< the same, each with its person's true position and velocity
   };
   Source source = Source::TRACKER;
   /// SEEN / TRACKABLE: a person is given only once seen this long without a

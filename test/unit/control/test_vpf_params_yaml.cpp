@@ -33,7 +33,8 @@ vpf:
   stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3}
-  prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7}
+  prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7,
+               arrived_only: false}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -64,6 +65,7 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.prediction.min_clearance_m, 0.3, EQ_TOL);
   EXPECT_NEAR(p.prediction.body_radius_m, 0.2, EQ_TOL);
   EXPECT_EQ(p.prediction.turn_samples, 7);
+  EXPECT_FALSE(p.prediction.arrived_only);
   EXPECT_NEAR(p.prediction.gate_m, 0.6, EQ_TOL);  // default kept
 }
 

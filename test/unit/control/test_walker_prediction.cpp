@@ -104,6 +104,23 @@ TEST(WalkerTracker, IgnoresWallsAndWhatWasNeverSeenFree)
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
+TEST(WalkerTracker, WithoutArrivedOnlyTakesEveryHumanEchoOffWallLines)
+{
+  PredictionParams params;
+  params.arrived_only = false;
+  WalkerTracker tracker(params, {});
+  Perception p = eightZones(0.0);
+  seePerson(p, Vec2(1.5, 0.0), /*arrived=*/false);
+  tracker.update(Pose2{}, p, 0.0);
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  p = eightZones(0.05);
+  seePerson(p, Vec2(1.5, 0.0), /*arrived=*/false);
+  p.zones[0].planar = true;  // a wall line still is not a person
+  WalkerTracker walls(params, {});
+  walls.update(Pose2{}, p, 0.05);
+  EXPECT_TRUE(walls.tracks().empty());
+}
+
 TEST(WalkerTracker, AnEchoOnASonarAxisIsAnywhereAcrossItsCone)
 {
   // alpha 1, beta 0: the track jumps to the measurement, keeps no velocity.

@@ -94,3 +94,36 @@ TEST(InProcess, InvalidWalkerTruthIsRefused)
   p.walker_truth = hfr::pipeline::WalkerTruth{Source::TRACKABLE, 1.0};
   EXPECT_NO_THROW(hfr::pipeline::Pipeline{p});
 }
+
+TEST(InProcess, MatchedTracksDropFalseTracksAndTakeThePersonsMotion)
+{
+  using Source = hfr::pipeline::WalkerTruth::Source;
+  using hfr::Vec2;
+  hfr::sim::HumanState person;
+  person.position_m = Vec2(3.0, 2.0);
+  person.velocity_m_s = Vec2(0.0, 0.8);
+  const hfr::Pose2 odom_origin{1.0, 2.0, 0.5 * hfr::PI};  // odom x = world y
+  // In odom: 0.3 m from the person's centre (inside the 0.5 m of the rim), and one 2 m from them.
+  const hfr::Pose2 o = odom_origin;
+  const Vec2 near_odom = o.toLocal(Vec2(3.3, 2.0)), far_odom = o.toLocal(Vec2(5.0, 4.0));
+  const std::vector<hfr::control::WalkerTrack> tracks{{near_odom, Vec2(0.1, 0.0), 0.0, 2.0},
+                                                      {far_odom, Vec2(0.5, 0.5), 0.0, 2.0}};
+  const std::vector<hfr::sim::HumanState> people{person};
+
+  const auto kept = hfr::pipeline::matchedTracks(tracks, Source::MATCHED, people, odom_origin);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].position_m, near_odom);
+  EXPECT_EQ(kept[0].velocity_m_s, Vec2(0.1, 0.0));  // the tracker's estimate
+
+  const auto velocity = hfr::pipeline::matchedTracks(tracks, Source::MATCHED_VELOCITY, people, odom_origin);
+  ASSERT_EQ(velocity.size(), 1u);
+  EXPECT_EQ(velocity[0].position_m, near_odom);
+  EXPECT_NEAR(velocity[0].velocity_m_s.x(), 0.8, 1e-12);  // world +y is odom +x
+  EXPECT_NEAR(velocity[0].velocity_m_s.y(), 0.0, 1e-12);
+
+  const auto state = hfr::pipeline::matchedTracks(tracks, Source::MATCHED_STATE, people, odom_origin);
+  ASSERT_EQ(state.size(), 1u);
+  EXPECT_NEAR((odom_origin.toParent(state[0].position_m) - person.position_m).norm(), 0.0, 1e-12);
+
+  EXPECT_EQ(hfr::pipeline::matchedTracks(tracks, Source::TRACKER, people, odom_origin).size(), 2u);
+}
