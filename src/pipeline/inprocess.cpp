@@ -17,6 +17,13 @@ namespace {
 
 constexpr double INF = std::numeric_limits<double>::infinity();
 
+/// The sources that correct the tracker's own tracks.
+bool correctsTracks(WalkerTruth::Source s)
+{
+  using Source = WalkerTruth::Source;
+  return s == Source::MATCHED || s == Source::MATCHED_VELOCITY || s == Source::MATCHED_STATE;
+}
+
 /// The simulator's people as the VPF's walkers (PipelineParams::walker_truth).
 class TruthWalkers
 {
@@ -77,8 +84,7 @@ std::vector<control::WalkerTrack> matchedTracks(const std::vector<control::Walke
                                                 const Pose2& odom_origin)
 {
   using Source = WalkerTruth::Source;
-  if (source != Source::MATCHED && source != Source::MATCHED_VELOCITY && source != Source::MATCHED_STATE)
-    return tracks;
+  if (!correctsTracks(source)) return tracks;
   std::vector<control::WalkerTrack> out;
   for (control::WalkerTrack t : tracks)
   {
@@ -131,9 +137,7 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
   pipeline.setGoal(scenario.robot_start.toLocal(scenario.goal_m));
   sim::DetectionCounts detection;
   TruthWalkers truth(params.walker_truth, params.vpf.prediction.coast_s);
-  const bool matched = params.walker_truth.source == WalkerTruth::Source::MATCHED ||
-                       params.walker_truth.source == WalkerTruth::Source::MATCHED_VELOCITY ||
-                       params.walker_truth.source == WalkerTruth::Source::MATCHED_STATE;
+  const bool matched = correctsTracks(params.walker_truth.source);
   std::vector<control::WalkerTrack> confident;
   while (!simulator.done())
   {
