@@ -178,13 +178,15 @@ FusionCycle::FusionCycle(FusionParams params, RobotConfig robot)
   arc_dirs_.resize(robot_.sonars.size());
   sonar_axes_.resize(robot_.sonars.size());
   for (std::size_t i = 0; i < robot_.sonars.size(); ++i)
+  {
+    const SonarConfig& c = robot_.sonars[i];
     for (int k = 0; k < ARC_POINTS; ++k)
     {
-      const SonarConfig& c = robot_.sonars[i];
       const double a = c.yaw_rad + 0.5 * c.fov_rad * (2.0 * k / (ARC_POINTS - 1) - 1.0);
       arc_dirs_[i][static_cast<std::size_t>(k)] = Vec2(std::cos(a), std::sin(a));
-      sonar_axes_[i] = Vec2(std::cos(c.yaw_rad), std::sin(c.yaw_rad));
     }
+    sonar_axes_[i] = Vec2(std::cos(c.yaw_rad), std::sin(c.yaw_rad));
+  }
   if (params_.temporal.track_still_people)
     free_space_.emplace(FREE_SPACE_CELL_M, FREE_SPACE_HALF_SIZE_M, STILL_PERSON_DEPTH_M,
                         params_.temporal.still_person_seen_free_s, robot_.sonars);
