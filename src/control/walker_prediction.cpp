@@ -1,5 +1,7 @@
 #include "human_friendly_robot/control/walker_prediction.h"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -33,6 +35,10 @@ std::vector<std::string> PredictionParams::validate() const
   if (!positiveFinite(max_speed_m_s)) e.push_back("max_speed_m_s must be > 0 m/s");
   if (!(std::isfinite(fit_window_s) && fit_window_s >= 0.0 && fit_window_s <= 10.0))
     e.push_back("fit_window_s must be in [0, 10] s");
+  if (!(std::isfinite(fit_min_s) && fit_min_s >= 0.0 && fit_min_s <= fit_window_s))
+    e.push_back("fit_min_s must be in [0, fit_window_s]");
+  if (!positiveFinite(range_sigma_m)) e.push_back("range_sigma_m must be > 0 m");
+  if (!positiveFinite(max_fit_rms_m)) e.push_back("max_fit_rms_m must be > 0 m");
   if (!(std::isfinite(body_radius_m) && body_radius_m >= 0.0)) e.push_back("body_radius_m must be >= 0 m");
   if (!(std::isfinite(min_walker_speed_m_s) && min_walker_speed_m_s >= 0.0))
     e.push_back("min_walker_speed_m_s must be >= 0 m/s");
@@ -101,6 +107,7 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
       e.radius_m = along + params_.body_radius_m;
       e.yaw_rad = wrapAngle(so.yaw_rad + pose.yaw_rad);
       // The body's centre may lie beyond the cone's edge by its own angular radius.
+      e.cone_half_rad = 0.5 * so.fov_rad;
       e.half_rad = 0.5 * so.fov_rad + std::asin(std::min(1.0, params_.body_radius_m / e.radius_m));
       break;
     }
@@ -191,37 +198,135 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
     }
 }
 
+double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& history, double now_s, const Vec2& p_m,
+                              const Vec2& v_m_s, Eigen::Matrix4d* jtj, Eigen::Vector4d* jtr) const
+{
+  // Echoes merged between two beams are points, known to about this [m].
+  constexpr double POINT_SIGMA_M = 0.2;
+  // A weak prior on the velocity: what the ranges do not tell is taken as standing [m/s].
+  constexpr double SPEED_SIGMA_M_S = 1.5;
+  const double r = params_.body_radius_m;
+  double cost = 0.0;
+  if (jtj) jtj->setZero();
+  if (jtr) jtr->setZero();
+  // One residual (scaled to unit variance) with its gradient d/d(p, v).
+  auto add = [&](double residual, const Vec2& d_dp, double tau) {
+    cost += residual * residual;
+    if (!jtj) return;
+    Eigen::Vector4d j;
+    j << d_dp.x(), d_dp.y(), tau * d_dp.x(), tau * d_dp.y();
+    *jtj += j * j.transpose();
+    *jtr += j * residual;
+  };
+  for (const auto& [stamp_s, e] : history)
+  {
+    const double tau = stamp_s - now_s;
+    const Vec2 q = p_m + tau * v_m_s;
+    if (!(e.half_rad > 0.0))
+    {
+      add((q.x() - e.point_m.x()) / POINT_SIGMA_M, Vec2(1.0 / POINT_SIGMA_M, 0.0), tau);
+      add((q.y() - e.point_m.y()) / POINT_SIGMA_M, Vec2(0.0, 1.0 / POINT_SIGMA_M), tau);
+      continue;
+    }
+    // The range the sonar measures of a disc of radius r centred at q: its
+    // nearest point inside the cone. Beyond the cone's edge by delta that is
+    // on the edge ray, farther than the disc's nearest point.
+    const Vec2 d = q - e.centre_m;
+    const double dist = std::max(d.norm(), 1e-6);
+    const double phi = angleDiff(std::atan2(d.y(), d.x()), e.yaw_rad);
+    const double delta = std::min(std::fabs(phi) - e.cone_half_rad, 1.5);
+    double range = dist - r, d_dist = 1.0, d_delta = 0.0;
+    if (delta > 0.0)
+    {
+      const double sn = std::sin(delta), cs = std::cos(delta), side = dist * sn;
+      if (side < r)
+      {
+        const double root = std::max(std::sqrt(r * r - side * side), 1e-3);
+        range = dist * cs - root;
+        d_dist = cs + dist * sn * sn / root;
+        d_delta = -dist * sn + dist * dist * sn * cs / root;
+      }
+      else
+      {
+        // Out of the cone altogether: a penalty that grows with the miss.
+        constexpr double OUTSIDE = 3.0;
+        range = dist * cs + OUTSIDE * (side - r);
+        d_dist = cs + OUTSIDE * sn;
+        d_delta = -dist * sn + OUTSIDE * dist * cs;
+      }
+    }
+    const Vec2 ddelta_dq = (phi > 0.0 ? 1.0 : -1.0) * Vec2(-d.y(), d.x()) / (dist * dist);
+    const Vec2 g = (d_dist / dist) * d + d_delta * ddelta_dq;
+    const double measured = e.radius_m - r;  // Echo::radius_m is the sonar's range plus r
+    add((range - measured) / params_.range_sigma_m, g / params_.range_sigma_m, tau);
+  }
+  if (jtj)
+    for (int a = 0; a < 2; ++a)
+    {
+      (*jtj)(2 + a, 2 + a) += 1.0 / (SPEED_SIGMA_M_S * SPEED_SIGMA_M_S);
+      (*jtr)(2 + a) += v_m_s(a) / (SPEED_SIGMA_M_S * SPEED_SIGMA_M_S);
+    }
+  return cost + v_m_s.squaredNorm() / (SPEED_SIGMA_M_S * SPEED_SIGMA_M_S);
+}
+
 void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history,
                           double now_s) const
 {
-  constexpr int ROUNDS = 3;
-  constexpr std::size_t MIN_ECHOES = 5;
-  if (history.size() < MIN_ECHOES || now_s - history.front().first < 0.5 * params_.fit_window_s) return;
-  Vec2 p = track.position_m, v = track.velocity_m_s;
-  for (int round = 0; round < ROUNDS; ++round)
+  constexpr std::size_t MIN_ECHOES = 8;
+  constexpr int ITERATIONS = 8;
+  // Across the line of sight, how fast someone walks shows in the ranges
+  // sooner than to which side: start from the track, from its velocity
+  // across mirrored, and from +-1 m/s across, and keep the best fit.
+  constexpr double ACROSS_START_M_S = 1.0;
+  if (history.size() < MIN_ECHOES || now_s - history.front().first < params_.fit_min_s) return;
+  const Echo& last = history.back().second;
+  const Vec2 los = (track.position_m - (last.half_rad > 0.0 ? last.centre_m : Vec2::Zero())).normalized();
+  const Vec2 across(-los.y(), los.x());
+  const Vec2 v0 = track.velocity_m_s, v_along = v0 - v0.dot(across) * across;
+  const Vec2 starts[] = {v0, v_along - v0.dot(across) * across, v_along + ACROSS_START_M_S * across,
+                         v_along - ACROSS_START_M_S * across};
+  double best_cost = INF;
+  Vec2 best_p = track.position_m, best_v = v0;
+  Eigen::Matrix4d jtj;
+  Eigen::Vector4d jtr;
+  for (const Vec2& start : starts)
   {
-    // Least squares of p + v tau through the arc points nearest to the last fit.
-    double st = 0.0, stt = 0.0;
-    Vec2 sz = Vec2::Zero(), stz = Vec2::Zero();
-    for (const auto& [stamp_s, echo] : history)
+    // Levenberg-Marquardt from each start.
+    Vec2 p = track.position_m, v = start;
+    double cost = fitCost(history, now_s, p, v, &jtj, &jtr);
+    double lambda = 1e-3 * jtj.trace();
+    for (int it = 0; it < ITERATIONS; ++it)
     {
-      const double tau = stamp_s - now_s;
-      const Vec2 z = nearestOn(echo, p + tau * v);
-      st += tau;
-      stt += tau * tau;
-      sz += z;
-      stz += tau * z;
+      Eigen::Matrix4d a = jtj;
+      a.diagonal().array() += lambda;
+      const Eigen::Vector4d step = a.ldlt().solve(-jtr);
+      const Vec2 p_new = p + step.head<2>(), v_new = v + step.tail<2>();
+      const double c = fitCost(history, now_s, p_new, v_new, nullptr, nullptr);
+      if (!(c < cost))
+      {
+        lambda *= 10.0;
+        continue;
+      }
+      const bool converged = cost - c <= 1e-6 * cost;
+      p = p_new;
+      v = v_new;
+      cost = fitCost(history, now_s, p, v, &jtj, &jtr);
+      lambda *= 0.3;
+      if (converged) break;
     }
-    const double n = static_cast<double>(history.size());
-    const double var = stt - st * st / n;
-    if (!(var > 1e-9)) return;
-    v = (stz - st * sz / n) / var;
-    p = (sz - st * v) / n;
+    if (cost < best_cost)
+    {
+      best_cost = cost;
+      best_p = p;
+      best_v = v;
+    }
   }
-  const double speed = v.norm();
-  if (speed > params_.max_speed_m_s) v *= params_.max_speed_m_s / speed;
-  track.position_m = p;
-  track.velocity_m_s = v;
+  if (!best_p.allFinite() || !best_v.allFinite()) return;
+  const double speed = best_v.norm();
+  if (speed > params_.max_speed_m_s) best_v *= params_.max_speed_m_s / speed;
+  track.position_m = best_p;
+  track.velocity_m_s = best_v;
+  track.fit_rms_m = params_.range_sigma_m * std::sqrt(best_cost / static_cast<double>(history.size()));
 }
 
 PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,

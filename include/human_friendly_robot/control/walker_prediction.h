@@ -10,10 +10,12 @@
 /// that fusion saw arrive (not walls) in odom, as body centres. An echo says
 /// only that the body is at its range somewhere across the sonar's cone
 /// (fusion puts it on the axis), so a track is updated with the point of
-/// that arc nearest to its prediction, an echo in the neighbouring cone
-/// continues the same track, and each frame the track is refitted to its
-/// last few seconds of arcs as a walk at constant velocity: the cone changes
-/// tell the velocity across the line of sight. chooseCommand() predicts the
+/// that arc nearest to its prediction and an echo in the neighbouring cone
+/// continues the same track. Each frame the track is refitted to its last
+/// few seconds of ranges as a walk at constant velocity, with the range a
+/// cone measures of a body partly beyond its edge: how the range curves and
+/// how it grows at the edges tell the velocity across the line of sight,
+/// and a walk the ranges do not fit is not believed. chooseCommand() predicts the
 /// robot (its ramps included) and each walker (constant velocity) over a
 /// short horizon and, when the controller's command would come too close,
 /// takes the nearest command that keeps clear (the one that keeps most
@@ -25,6 +27,7 @@
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/control/limit_params.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,11 +45,19 @@ struct PredictionParams
   double min_track_age_s = 1.0;    ///< a younger track is predicted standing [s], >= 0
   double max_speed_m_s = 2.0;      ///< velocity estimates are clamped to this [m/s], > 0
   /// > 0: each frame a track is refitted, as a walk at constant velocity, to
-  /// its echoes of this last while [s] (each the point of its arc nearest to
-  /// the fit, three rounds), once it has half of it: suite 2024's median
-  /// velocity error across the line of sight 0.28 -> 0.09 m/s. 0: the
-  /// alpha-beta filter alone.
+  /// the ranges its sonars measured over this last while [s], once it has
+  /// fit_min_s of them. 0: the alpha-beta filter alone.
   double fit_window_s = 3.0;
+  double fit_min_s = 0.5;          ///< a track is refitted once it is this old [s], in [0, fit_window_s]
+  /// The fit's range residual taken as one standard deviation [m], > 0:
+  /// the sonars' noise and the body not being the disc the fit assumes.
+  double range_sigma_m = 0.03;
+  /// A fitted track whose ranges the fit misses by more than this (RMS of
+  /// the residuals, in range_sigma_m's scale) [m] is not believed, > 0: it
+  /// is not one body walking at constant velocity (a wall's echo sliding as
+  /// the robot moves, two people taken as one, someone turning). With the
+  /// fit, false tracks cost contacts (docs/benchmark.md, "Fifteenth round").
+  double max_fit_rms_m = 0.021;
   /// true: tracks start and continue only from HUMAN echoes that arrived
   /// where the sonars had seen free space (fusion's still-person memory);
   /// false: from every HUMAN echo off a wall line. With false, 38 % of the
@@ -77,6 +88,9 @@ struct WalkerTrack
   Vec2 velocity_m_s = Vec2::Zero();  ///< in odom [m/s]
   double first_s = 0.0;              ///< first seen [s]
   double last_s = 0.0;               ///< last updated by an echo [s]
+  /// RMS residual of the last fit (PredictionParams::max_fit_rms_m) [m];
+  /// +inf before the first.
+  double fit_rms_m = std::numeric_limits<double>::infinity();
 };
 
 class WalkerTracker
@@ -102,8 +116,13 @@ public:
 
   const std::vector<WalkerTrack>& tracks() const { return tracks_; }
 
-  /// A track old enough for its velocity to be believed.
-  bool confident(const WalkerTrack& t) const { return t.last_s - t.first_s >= params_.min_track_age_s; }
+  /// A track old enough for its velocity to be believed and, with the fit,
+  /// fitted well enough.
+  bool confident(const WalkerTrack& t) const
+  {
+    return t.last_s - t.first_s >= params_.min_track_age_s &&
+           (params_.fit_window_s <= 0.0 || t.fit_rms_m <= params_.max_fit_rms_m);
+  }
 
 private:
   /// Where a person's body centre may be, in odom: the arc of radius
@@ -116,6 +135,7 @@ private:
     double radius_m = 0.0;
     double yaw_rad = 0.0;
     double half_rad = 0.0;
+    double cone_half_rad = 0.0;  ///< the sonar's own half width [rad]
     int count = 1;       ///< echoes merged into point_m
   };
   /// The point of @p e nearest to @p q.
@@ -123,6 +143,11 @@ private:
   /// Smallest distance from the arc of the last of @p history, moved by
   /// @p shift_m, to @p e; +inf when that echo was a point.
   static double arcGap(const std::vector<std::pair<double, Echo>>& history, const Echo& e, const Vec2& shift_m);
+  /// Sum of squared, scaled residuals of a walk through @p p_m (at @p now_s)
+  /// at @p v_m_s against @p history; with @p jtj / @p jtr, the Gauss-Newton
+  /// normal equations of (p, v).
+  double fitCost(const std::vector<std::pair<double, Echo>>& history, double now_s, const Vec2& p_m,
+                 const Vec2& v_m_s, Eigen::Matrix4d* jtj, Eigen::Vector4d* jtr) const;
   /// Refits @p track to @p history (fit_window_s).
   void refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history, double now_s) const;
 

@@ -46,6 +46,19 @@ TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
   EXPECT_EQ(e[3], "speed_samples must be in [2, 50]");
 }
 
+TEST(PredictionParams, TheFitsValuesAreChecked)
+{
+  PredictionParams p;
+  p.fit_min_s = 4.0;  // longer than the window
+  p.range_sigma_m = 0.0;
+  p.max_fit_rms_m = std::nan("");
+  const std::vector<std::string> e = p.validate();
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0], "fit_min_s must be in [0, fit_window_s]");
+  EXPECT_EQ(e[1], "range_sigma_m must be > 0 m");
+  EXPECT_EQ(e[2], "max_fit_rms_m must be > 0 m");
+}
+
 TEST(WalkerTracker, LearnsAWalkersVelocityFromPointEchoes)
 {
   // No sonars: every echo is a point. A person walks across in front of a
@@ -191,6 +204,78 @@ TEST(WalkerTracker, AWindowFitFindsTheVelocityAcrossTheLineOfSight)
   const Vec2 truth(0.0, 0.6);
   EXPECT_LT((fitted - truth).norm(), 0.15) << fitted.transpose();
   EXPECT_LT((fitted - truth).norm(), (filtered - truth).norm()) << filtered.transpose();
+}
+
+/// What fusion reports of a body of radius BODY_M centred at @p centre
+/// (base_link) when the sonars measure as a cone does: the range to the
+/// body's nearest point inside the cone (beyond the edge, on the edge ray),
+/// on the sonar's axis, in the zone of that bearing.
+Perception coneView(const Vec2& centre, double stamp_s)
+{
+  Perception p = eightZones(stamp_s);
+  for (const SonarConfig& s : test::robot().sonars)
+  {
+    const Vec2 origin(s.x_m, s.y_m), rel = centre - origin;
+    const double dist = rel.norm();
+    const double delta = std::fabs(angleDiff(std::atan2(rel.y(), rel.x()), s.yaw_rad)) - 0.5 * s.fov_rad;
+    double range = dist - BODY_M;
+    if (delta > 0.0)
+    {
+      const double side = dist * std::sin(delta);
+      if (side >= BODY_M) continue;  // the body is outside the cone
+      range = dist * std::cos(delta) - std::sqrt(BODY_M * BODY_M - side * side);
+    }
+    const Vec2 echo = origin + range * Vec2(std::cos(s.yaw_rad), std::sin(s.yaw_rad));
+    put(p, ZoneClass::HUMAN, echo.norm(), std::atan2(echo.y(), echo.x()));
+  }
+  for (ZoneReport& z : p.zones) z.arrived = z.decision == ZoneClass::HUMAN;
+  return p;
+}
+
+TEST(WalkerTracker, AYoungTrackKnowsTheVelocityAcrossFromHowTheRangesChange)
+{
+  // Someone walks across 1.6 m ahead at 0.8 m/s, first in sonar 7's cone,
+  // then across its edge into sonar 0's. After 1 s the echo has moved from
+  // one axis to the other once; how the range grew at the edge and curved
+  // inside the cones tells where the body is and how fast it walks across.
+  WalkerTracker tracker(PredictionParams{}, test::robot().sonars);
+  const Vec2 start(1.6, -0.9), velocity(0.0, 0.8);
+  const double end_s = 1.0;
+  for (int k = 0; k * test::DT_S <= end_s + 1e-9; ++k)
+  {
+    const double t = k * test::DT_S;
+    tracker.update(Pose2{}, coneView(start + t * velocity, t), t);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const WalkerTrack& w = tracker.tracks()[0];
+  EXPECT_TRUE(tracker.confident(w)) << w.fit_rms_m;
+  EXPECT_LT((w.velocity_m_s - velocity).norm(), 0.05) << w.velocity_m_s.transpose();
+  EXPECT_LT((w.position_m - (start + end_s * velocity)).norm(), 0.05) << w.position_m.transpose();
+  EXPECT_LT(w.fit_rms_m, 0.005);
+}
+
+TEST(WalkerTracker, ATrackTheFitDoesNotExplainIsNotBelieved)
+{
+  // Ranges that jump by 0.2 m every frame in one cone: within the gate, so
+  // one track, but no single body walking at constant velocity.
+  auto track = [](double max_fit_rms_m) {
+    PredictionParams params;
+    params.max_fit_rms_m = max_fit_rms_m;
+    WalkerTracker tracker(params, test::robot().sonars);
+    for (int k = 0; k <= 30; ++k)
+    {
+      const double t = k * test::DT_S;
+      tracker.update(Pose2{}, coneView(Vec2(1.6 + 0.2 * (k % 2), 0.0), t), t);
+    }
+    EXPECT_EQ(tracker.tracks().size(), 1u);
+    return tracker.tracks().empty() ? WalkerTrack{} : tracker.tracks()[0];
+  };
+  const WalkerTrack jumping = track(PredictionParams{}.max_fit_rms_m);
+  EXPECT_GT(jumping.fit_rms_m, 0.05);
+  EXPECT_FALSE(WalkerTracker(PredictionParams{}, test::robot().sonars).confident(jumping));
+  PredictionParams lax;
+  lax.max_fit_rms_m = 1.0;
+  EXPECT_TRUE(WalkerTracker(lax, test::robot().sonars).confident(track(lax.max_fit_rms_m)));
 }
 
 TEST(WalkerTracker, DropsUnseenTracksAndClearsWhenTimeGoesBack)
