@@ -35,7 +35,7 @@ std::vector<std::string> PredictionParams::validate() const
   if (!positiveFinite(max_speed_m_s)) e.push_back("max_speed_m_s must be > 0 m/s");
   if (!(std::isfinite(fit_window_s) && fit_window_s >= 0.0 && fit_window_s <= 10.0))
     e.push_back("fit_window_s must be in [0, 10] s");
-  if (!(std::isfinite(fit_min_s) && fit_min_s >= 0.0 && fit_min_s <= fit_window_s))
+  if (!(std::isfinite(fit_min_s) && fit_min_s >= 0.0 && (fit_window_s == 0.0 || fit_min_s <= fit_window_s)))
     e.push_back("fit_min_s must be in [0, fit_window_s]");
   if (!positiveFinite(range_sigma_m)) e.push_back("range_sigma_m must be > 0 m");
   if (!positiveFinite(max_fit_rms_m)) e.push_back("max_fit_rms_m must be > 0 m");
@@ -108,6 +108,8 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
       e.yaw_rad = wrapAngle(so.yaw_rad + pose.yaw_rad);
       // The body's centre may lie beyond the cone's edge by its own angular radius.
       e.cone_half_rad = 0.5 * so.fov_rad;
+      e.cos_cone_half = std::cos(e.cone_half_rad);
+      e.axis = Vec2(std::cos(e.yaw_rad), std::sin(e.yaw_rad));
       e.half_rad = 0.5 * so.fov_rad + std::asin(std::min(1.0, params_.body_radius_m / e.radius_m));
       break;
     }
@@ -233,11 +235,13 @@ double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& histor
     // on the edge ray, farther than the disc's nearest point.
     const Vec2 d = q - e.centre_m;
     const double dist = std::max(d.norm(), 1e-6);
-    const double phi = angleDiff(std::atan2(d.y(), d.x()), e.yaw_rad);
-    const double delta = std::min(std::fabs(phi) - e.cone_half_rad, 1.5);
     double range = dist - r, d_dist = 1.0, d_delta = 0.0;
-    if (delta > 0.0)
+    Vec2 ddelta_dq = Vec2::Zero();
+    const double along = d.dot(e.axis), cross = e.axis.x() * d.y() - e.axis.y() * d.x();
+    if (along < e.cos_cone_half * dist)  // beyond the cone's edge (the angle only then)
     {
+      const double delta = std::min(std::atan2(std::fabs(cross), along) - e.cone_half_rad, 1.5);
+      ddelta_dq = (cross > 0.0 ? 1.0 : -1.0) * Vec2(-d.y(), d.x()) / (dist * dist);
       const double sn = std::sin(delta), cs = std::cos(delta), side = dist * sn;
       if (side < r)
       {
@@ -255,7 +259,6 @@ double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& histor
         d_delta = -dist * sn + OUTSIDE * dist * cs;
       }
     }
-    const Vec2 ddelta_dq = (phi > 0.0 ? 1.0 : -1.0) * Vec2(-d.y(), d.x()) / (dist * dist);
     const Vec2 g = (d_dist / dist) * d + d_delta * ddelta_dq;
     const double measured = e.radius_m - r;  // Echo::radius_m is the sonar's range plus r
     add((range - measured) / params_.range_sigma_m, g / params_.range_sigma_m, tau);
@@ -289,8 +292,17 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
   Vec2 best_p = track.position_m, best_v = v0;
   Eigen::Matrix4d jtj;
   Eigen::Vector4d jtr;
-  for (const Vec2& start : starts)
+  // A track the last fit explained starts from where that fit put it, but
+  // every RESTART_S all starts are tried again: a fit good enough can still
+  // be the mirror image, until the person crosses into another cone.
+  constexpr double RESTART_S = 0.25;
+  const double previous_s = history[history.size() - 2].first;
+  const bool restart = !(track.fit_rms_m <= params_.max_fit_rms_m) ||
+                       std::floor(now_s / RESTART_S) != std::floor(previous_s / RESTART_S);
+  const int n_starts = restart ? 4 : 1;
+  for (int k = 0; k < n_starts; ++k)
   {
+    const Vec2& start = starts[k];
     // Levenberg-Marquardt from each start.
     Vec2 p = track.position_m, v = start;
     double cost = fitCost(history, now_s, p, v, &jtj, &jtr);
