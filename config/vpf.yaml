@@ -131,11 +131,12 @@ vpf:
   prediction:
     # Opt-in (control::PredictionParams): track the HUMAN echoes in odom and,
     # when the command would come within 0.35 m of where a walker will be in
-    # the next 3 s, take the nearest command that does not. Off: over six
-    # suites (seeds 2024, 99, 7, 11, 2025, 31337) with the tracker's
-    # estimates human contacts 90 (71 runs), 13 obstacle contacts, 2.64 %
-    # within 0.45 m, against 77 (62), 4, 2.42 % off. With the simulator's
-    # people instead (hfr_run --walker-truth) 12 (12), 4, 1.74 %: the choice
-    # works, the estimates from sonars 45 deg apart are not good enough
-    # (docs/benchmark.md, "Eighth round", "Eleventh round", "Twelfth round").
+    # the next 3 s, take the nearest command that does not. Off: with
+    # min_clearance_m 0.6, over twelve suites (seeds 2024, 99, 7, 11, 2025,
+    # 31337, 1-6) human contacts 140 (113 runs), 12 obstacle contacts,
+    # 2.31 % within 0.45 m, success 0.990, against 153 (126), 11, 2.59 %,
+    # 0.992 off; but the paper's scenario passes 11 of 20 seeds (17 off), 5
+    # with the simulator's people (hfr_run --walker-truth): its dodge toward
+    # the wall, and people who stop or turn, which the constant-velocity
+    # prediction does not expect (docs/benchmark.md, "Fifteenth round").
     enabled: false
