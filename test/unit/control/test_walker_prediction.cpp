@@ -165,47 +165,6 @@ TEST(WalkerTracker, AnEchoOnASonarAxisIsAnywhereAcrossItsCone)
   EXPECT_NEAR((tracker.tracks()[0].position_m - on_edge).norm(), 0.0, 1e-9);
 }
 
-/// What fusion reports of a person with body centre @p centre (base_link)
-/// for the reference robot: each sonar whose cone the body reaches gives the
-/// nearest surface's range, placed on its axis, in the zone of that bearing.
-Perception sonarView(const Vec2& centre, double stamp_s)
-{
-  Perception p = eightZones(stamp_s);
-  for (const SonarConfig& s : test::robot().sonars)
-  {
-    const Vec2 rel = centre - Vec2(s.x_m, s.y_m);
-    const double off = std::fabs(angleDiff(std::atan2(rel.y(), rel.x()), s.yaw_rad));
-    if (off > 0.5 * s.fov_rad + std::asin(std::min(1.0, BODY_M / rel.norm()))) continue;
-    put(p, ZoneClass::HUMAN, rel.norm() - BODY_M + std::hypot(s.x_m, s.y_m), s.yaw_rad);
-  }
-  for (ZoneReport& z : p.zones) z.arrived = z.decision == ZoneClass::HUMAN;
-  return p;
-}
-
-TEST(WalkerTracker, AWindowFitFindsTheVelocityAcrossTheLineOfSight)
-{
-  // A person walks across in front of the robot, 1.5 m ahead, at 0.6 m/s:
-  // the echo stays on one sonar's axis, then jumps to the next one's. The
-  // jumps are the same person (the track continues) and tell the velocity.
-  auto track = [](double fit_window_s) {
-    PredictionParams params;
-    params.fit_window_s = fit_window_s;
-    WalkerTracker tracker(params, test::robot().sonars);
-    for (int k = 0; k <= 80; ++k)
-    {
-      const double t = k * test::DT_S;
-      tracker.update(Pose2{}, sonarView(Vec2(1.5, -1.2 + 0.6 * t), t), t);
-    }
-    EXPECT_EQ(tracker.tracks().size(), 1u);
-    EXPECT_EQ(tracker.tracks().empty() ? -1.0 : tracker.tracks()[0].first_s, 0.0);
-    return tracker.tracks().empty() ? Vec2(INFINITY, INFINITY) : tracker.tracks()[0].velocity_m_s;
-  };
-  const Vec2 filtered = track(0.0), fitted = track(3.0);
-  const Vec2 truth(0.0, 0.6);
-  EXPECT_LT((fitted - truth).norm(), 0.15) << fitted.transpose();
-  EXPECT_LT((fitted - truth).norm(), (filtered - truth).norm()) << filtered.transpose();
-}
-
 /// What fusion reports of a body of radius BODY_M centred at @p centre
 /// (base_link) when the sonars measure as a cone does: the range to the
 /// body's nearest point inside the cone (beyond the edge, on the edge ray),
@@ -232,20 +191,49 @@ Perception coneView(const Vec2& centre, double stamp_s)
   return p;
 }
 
+/// A tracker with @p params that saw coneView() of a body at @p centre(k, t)
+/// every frame k, at t = k DT_S, from t = 0 to @p last_s.
+template <class Path>
+WalkerTracker follow(const PredictionParams& params, Path centre, double last_s)
+{
+  WalkerTracker tracker(params, test::robot().sonars);
+  for (int k = 0; k * test::DT_S <= last_s + 1e-9; ++k)
+  {
+    const double t = k * test::DT_S;
+    tracker.update(Pose2{}, coneView(centre(k, t), t), t);
+  }
+  return tracker;
+}
+
+TEST(WalkerTracker, AWindowFitFindsTheVelocityAcrossTheLineOfSight)
+{
+  // A person walks across in front of the robot, 1.5 m ahead, at 0.6 m/s:
+  // the echo stays on one sonar's axis, then jumps to the next one's. The
+  // jumps are the same person (the track continues) and tell the velocity.
+  auto track = [](double fit_window_s) {
+    PredictionParams params;
+    params.fit_window_s = fit_window_s;
+    const WalkerTracker tracker = follow(params, [](int, double t) { return Vec2(1.5, -1.2 + 0.6 * t); }, 4.0);
+    EXPECT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_EQ(tracker.tracks().empty() ? -1.0 : tracker.tracks()[0].first_s, 0.0);
+    return tracker.tracks().empty() ? Vec2(INFINITY, INFINITY) : tracker.tracks()[0].velocity_m_s;
+  };
+  const Vec2 filtered = track(0.0), fitted = track(3.0);
+  const Vec2 truth(0.0, 0.6);
+  EXPECT_LT((fitted - truth).norm(), 0.01) << fitted.transpose();
+  EXPECT_LT((fitted - truth).norm(), (filtered - truth).norm()) << filtered.transpose();
+}
+
 TEST(WalkerTracker, AYoungTrackKnowsTheVelocityAcrossFromHowTheRangesChange)
 {
   // Someone walks across 1.6 m ahead at 0.8 m/s, first in sonar 7's cone,
   // then across its edge into sonar 0's. After 1 s the echo has moved from
   // one axis to the other once; how the range grew at the edge and curved
   // inside the cones tells where the body is and how fast it walks across.
-  WalkerTracker tracker(PredictionParams{}, test::robot().sonars);
   const Vec2 start(1.6, -0.9), velocity(0.0, 0.8);
   const double end_s = 1.0;
-  for (int k = 0; k * test::DT_S <= end_s + 1e-9; ++k)
-  {
-    const double t = k * test::DT_S;
-    tracker.update(Pose2{}, coneView(start + t * velocity, t), t);
-  }
+  const WalkerTracker tracker =
+      follow(PredictionParams{}, [&](int, double t) -> Vec2 { return start + t * velocity; }, end_s);
   ASSERT_EQ(tracker.tracks().size(), 1u);
   const WalkerTrack& w = tracker.tracks()[0];
   EXPECT_TRUE(tracker.confident(w)) << w.fit_rms_m;
@@ -261,12 +249,7 @@ TEST(WalkerTracker, ATrackTheFitDoesNotExplainIsNotBelieved)
   auto track = [](double max_fit_rms_m) {
     PredictionParams params;
     params.max_fit_rms_m = max_fit_rms_m;
-    WalkerTracker tracker(params, test::robot().sonars);
-    for (int k = 0; k <= 30; ++k)
-    {
-      const double t = k * test::DT_S;
-      tracker.update(Pose2{}, coneView(Vec2(1.6 + 0.2 * (k % 2), 0.0), t), t);
-    }
+    const WalkerTracker tracker = follow(params, [](int k, double) { return Vec2(1.6 + 0.2 * (k % 2), 0.0); }, 1.5);
     EXPECT_EQ(tracker.tracks().size(), 1u);
     return tracker.tracks().empty() ? WalkerTrack{} : tracker.tracks()[0];
   };
