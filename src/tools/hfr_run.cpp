@@ -18,9 +18,11 @@
 // cause, the velocity terms V_a, V_rephuman, V_roth and V_sum in the robot
 // frame ("x y" each), whether the stuck escape runs (1/0), whether the
 // walker prediction dodges (1/0), the confident walkers it tracks (world
-// frame, "x y vx vy" each) and per zone whether its echo arrived where the
+// frame, "x y vx vy" each), per zone whether its echo arrived where the
 // sonars saw free space (a), lies on a line with its neighbours (p), both (b)
-// or neither (.): the tracker takes only the HUMAN echoes marked a.
+// or neither (.): the tracker takes only the HUMAN echoes marked a; and all of
+// the tracker's tracks ("x y vx vy age_s fit_rms_m confident" each; fit_rms_m
+// -1 before the first fit).
 //
 // --walker-truth (in process, vpf/prediction enabled) gives the walker
 // prediction the simulator's people instead of its tracker's estimates: all
@@ -178,22 +180,30 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
     terms += buf;
   }
   // Walkers followed for vpf/prediction, in the world frame: x y vx vy each.
-  std::string walkers;
+  // And every track, with its age, its fit's residual and whether it is believed.
+  std::string walkers, tracks;
   const hfr::control::WalkerTracker& tracker = p.vpf().walkers();
   for (const hfr::control::WalkerTrack& t : tracker.tracks())
   {
-    if (!tracker.confident(t)) continue;
     const hfr::Vec2 w = sc.robot_start.toParent(t.position_m);
     const hfr::Vec2 v = sc.robot_start.rotateToParent(t.velocity_m_s);
-    char buf[64];
-    std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f", walkers.empty() ? "" : " ", w.x(), w.y(), v.x(), v.y());
-    walkers += buf;
+    const bool confident = tracker.confident(t);
+    char buf[96];
+    if (confident)
+    {
+      std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f", walkers.empty() ? "" : " ", w.x(), w.y(), v.x(), v.y());
+      walkers += buf;
+    }
+    std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f %.2f %.4f %d", tracks.empty() ? "" : " ", w.x(), w.y(),
+                  v.x(), v.y(), t.last_s - t.first_s, std::isfinite(t.fit_rms_m) ? t.fit_rms_m : -1.0,
+                  confident ? 1 : 0);
+    tracks += buf;
   }
   std::string flags;
   for (const hfr::ZoneReport& z : per.zones) flags += z.arrived ? (z.planar ? 'b' : 'a') : (z.planar ? 'p' : '.');
   out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle)
       << ',' << cmd << ',' << humans << terms << ',' << (c.escaping ? 1 : 0) << ',' << (c.dodging ? 1 : 0) << ','
-      << walkers << ',' << flags << '\n';
+      << walkers << ',' << flags << ',' << tracks << '\n';
 }
 
 int usage(const char* why)
@@ -369,7 +379,7 @@ int main(int argc, char** argv)
     }
     *trace << "scenario,seed,t_s,x_m,y_m,yaw_rad,zones,moving,human_r_m,human_b_rad,obstacle_r_m,obstacle_b_rad,"
               "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m,v_a,v_rep_human,v_rot_human,v_sum,escaping,"
-              "dodging,walkers_xy_v,arrived_planar\n";
+              "dodging,walkers_xy_v,arrived_planar,tracks\n";
   }
   if (!o.summary_only)
     std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",
