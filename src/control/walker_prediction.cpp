@@ -106,10 +106,10 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
       e.centre_m = pose.toParent(Vec2(so.x_m, so.y_m));
       e.radius_m = along + params_.body_radius_m;
       e.yaw_rad = wrapAngle(so.yaw_rad + pose.yaw_rad);
-      // The body's centre may lie beyond the cone's edge by its own angular radius.
+      e.axis = Vec2(std::cos(e.yaw_rad), std::sin(e.yaw_rad));
       e.cone_half_rad = 0.5 * so.fov_rad;
       e.cos_cone_half = std::cos(e.cone_half_rad);
-      e.axis = Vec2(std::cos(e.yaw_rad), std::sin(e.yaw_rad));
+      // The body's centre may lie beyond the cone's edge by its own angular radius.
       e.half_rad = 0.5 * so.fov_rad + std::asin(std::min(1.0, params_.body_radius_m / e.radius_m));
       break;
     }
@@ -282,8 +282,16 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
   // across mirrored, and from +-1 m/s across, and keep the best fit.
   constexpr double ACROSS_START_M_S = 1.0;
   if (history.size() < MIN_ECHOES || now_s - history.front().first < params_.fit_min_s) return;
-  const Echo& last = history.back().second;
-  const Vec2 los = (track.position_m - (last.half_rad > 0.0 ? last.centre_m : Vec2::Zero())).normalized();
+  // The line of sight from the last sonar that saw the track (any, if only
+  // points between beams did).
+  Vec2 seen_from = track.position_m - Vec2::UnitX();
+  for (auto it = history.rbegin(); it != history.rend(); ++it)
+    if (it->second.half_rad > 0.0)
+    {
+      seen_from = it->second.centre_m;
+      break;
+    }
+  const Vec2 los = (track.position_m - seen_from).normalized();
   const Vec2 across(-los.y(), los.x());
   const Vec2 v0 = track.velocity_m_s, v_along = v0 - v0.dot(across) * across;
   const Vec2 starts[] = {v0, v_along - v0.dot(across) * across, v_along + ACROSS_START_M_S * across,

@@ -88,8 +88,8 @@ struct WalkerTrack
   Vec2 velocity_m_s = Vec2::Zero();  ///< in odom [m/s]
   double first_s = 0.0;              ///< first seen [s]
   double last_s = 0.0;               ///< last updated by an echo [s]
-  /// RMS residual of the last fit (PredictionParams::max_fit_rms_m) [m];
-  /// +inf before the first.
+  /// RMS of the last fit's scaled residuals (its weak speed prior included)
+  /// times PredictionParams::range_sigma_m [m]; +inf before the first fit.
   double fit_rms_m = std::numeric_limits<double>::infinity();
 };
 
@@ -130,8 +130,8 @@ private:
   /// point point_m when half_rad is 0.
   struct Echo
   {
-    Vec2 point_m;        ///< behind the echo on the sonar's axis (fusion's placement)
-    Vec2 centre_m;
+    Vec2 point_m = Vec2::Zero();   ///< behind the echo on the sonar's axis (fusion's placement)
+    Vec2 centre_m = Vec2::Zero();
     double radius_m = 0.0;
     double yaw_rad = 0.0;
     double half_rad = 0.0;
