@@ -298,8 +298,8 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
                          v_along - ACROSS_START_M_S * across};
   double best_cost = INF;
   Vec2 best_p = track.position_m, best_v = v0;
-  Eigen::Matrix4d jtj;
-  Eigen::Vector4d jtr;
+  Eigen::Matrix4d jtj, jtj_new;
+  Eigen::Vector4d jtr, jtr_new;
   // A track the last fit explained starts from where that fit put it, but
   // every RESTART_S all starts are tried again: a fit good enough can still
   // be the mirror image, until the person crosses into another cone.
@@ -321,7 +321,7 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
       a.diagonal().array() += lambda;
       const Eigen::Vector4d step = a.ldlt().solve(-jtr);
       const Vec2 p_new = p + step.head<2>(), v_new = v + step.tail<2>();
-      const double c = fitCost(history, now_s, p_new, v_new, nullptr, nullptr);
+      const double c = fitCost(history, now_s, p_new, v_new, &jtj_new, &jtr_new);
       if (!(c < cost))
       {
         lambda *= 10.0;
@@ -330,7 +330,9 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
       const bool converged = cost - c <= 1e-6 * cost;
       p = p_new;
       v = v_new;
-      cost = fitCost(history, now_s, p, v, &jtj, &jtr);
+      cost = c;
+      jtj = jtj_new;
+      jtr = jtr_new;
       lambda *= 0.3;
       if (converged) break;
     }
