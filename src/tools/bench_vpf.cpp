@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -56,10 +56,9 @@ std::vector<hfr::Perception> frames()
 /// People walking round the robot (at the origin, facing +x) at 0.8 m/s on
 /// circles of 1.2, 1.8, 2.4 m ...: each as fusion reports them, a HUMAN
 /// echo that arrived, on the axis of the sonar whose cone their body reaches.
-void addWalkers(hfr::Perception& p, int walkers, double t_s)
+void addWalkers(hfr::Perception& p, const std::vector<hfr::SonarConfig>& sonars, int walkers, double t_s)
 {
   constexpr double BODY_M = 0.25, SPEED_M_S = 0.8;
-  const std::vector<hfr::SonarConfig>& sonars = hfr::RobotConfig::reference().sonars;
   for (int w = 0; w < walkers; ++w)
   {
     const double radius_m = 1.2 + 0.6 * w;
@@ -96,7 +95,8 @@ int main(int argc, char** argv)
   // the benchmark's robot does not move, which would otherwise end in STOPPED.
   params.stuck.progress_window_s = 1e12;
   params.stuck.oscillation_window_s = 1e-3;
-  hfr::control::VpfController controller(params, hfr::RobotConfig::reference());
+  const hfr::RobotConfig robot = hfr::RobotConfig::reference();
+  hfr::control::VpfController controller(params, robot);
   std::vector<hfr::Perception> f = frames();
   const hfr::Vec2 goal(8.0, 3.0);
 
@@ -107,7 +107,7 @@ int main(int argc, char** argv)
     const double t = 0.05 * static_cast<double>(i);
     hfr::Perception p = f[static_cast<size_t>(i % 4)];
     p.stamp_s = t;
-    addWalkers(p, walkers, t);
+    addWalkers(p, robot.sonars, walkers, t);
     hfr::control::RobotState s;
     s.stamp_s = t;
     s.pose.x_m = 1.0 + 1e-4 * static_cast<double>(i % 1000);

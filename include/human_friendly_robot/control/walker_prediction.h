@@ -136,7 +136,7 @@ private:
     double yaw_rad = 0.0;
     double half_rad = 0.0;
     double cone_half_rad = 0.0;  ///< the sonar's own half width [rad]
-    double cos_cone_half = 1.0;
+    double cos_cone_half = 1.0;  ///< its cosine: inside the cone without an angle
     Vec2 axis = Vec2::UnitX();   ///< the sonar's axis in odom (unit)
     int count = 1;       ///< echoes merged into point_m
   };
