@@ -133,10 +133,12 @@ vpf:
     # when the command would come within 0.35 m of where a walker will be in
     # the next 3 s, take the nearest command that does not. Off: with
     # min_clearance_m 0.6, over twelve suites (seeds 2024, 99, 7, 11, 2025,
-    # 31337, 1-6) human contacts 141 (113 runs), 11 obstacle contacts,
-    # 2.30 % within 0.45 m, success 0.990, against 153 (126), 11, 2.59 %,
-    # 0.992 off; but the paper's scenario passes 11 of 20 seeds (17 off), 5
-    # with the simulator's people (hfr_run --walker-truth): its dodge toward
-    # the wall, and people who stop or turn, which the constant-velocity
-    # prediction does not expect (docs/benchmark.md, "Fifteenth round").
+    # 31337, 1-6) human contacts 112 (96 runs), 10 obstacle contacts,
+    # 2.24 % within 0.45 m, success 0.990, against 153 (126), 11, 2.59 %,
+    # 0.992 off; but over 20 seeds the crossing scenario passes 6 (20 off),
+    # the paper's 16 (17 off) and head_on_corridor 18 (20 off): dodges that
+    # set the robot a little late for a person's next pass, toward the wall,
+    # and people who stop or turn, which the constant-velocity prediction
+    # does not expect (docs/benchmark.md, "Fifteenth round", "Sixteenth
+    # round").
     enabled: false

@@ -126,6 +126,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("fit_min_s", q.fit_min_s);
   w.get("range_sigma_m", q.range_sigma_m);
   w.get("max_fit_rms_m", q.max_fit_rms_m);
+  w.get("fit_trim_sigma", q.fit_trim_sigma);
   w.get("min_walker_speed_m_s", q.min_walker_speed_m_s);
   w.get("horizon_s", q.horizon_s);
   w.get("step_s", q.step_s);

@@ -11,6 +11,8 @@ namespace hfr::control {
 namespace {
 
 constexpr double INF = std::numeric_limits<double>::infinity();
+// Echoes merged between two beams are points, known to about this [m].
+constexpr double POINT_SIGMA_M = 0.2;
 
 bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
 
@@ -39,6 +41,7 @@ std::vector<std::string> PredictionParams::validate() const
     e.push_back("fit_min_s must be in [0, fit_window_s]");
   if (!positiveFinite(range_sigma_m)) e.push_back("range_sigma_m must be > 0 m");
   if (!positiveFinite(max_fit_rms_m)) e.push_back("max_fit_rms_m must be > 0 m");
+  if (!(std::isfinite(fit_trim_sigma) && fit_trim_sigma >= 0.0)) e.push_back("fit_trim_sigma must be >= 0");
   if (!(std::isfinite(body_radius_m) && body_radius_m >= 0.0)) e.push_back("body_radius_m must be >= 0 m");
   if (!(std::isfinite(min_walker_speed_m_s) && min_walker_speed_m_s >= 0.0))
     e.push_back("min_walker_speed_m_s must be >= 0 m/s");
@@ -77,6 +80,34 @@ double WalkerTracker::arcGap(const std::vector<std::pair<double, Echo>>& history
   return best;
 }
 
+bool WalkerTracker::makeEcho(const Pose2& pose, const ZoneReport& z, Echo& e) const
+{
+  if (!(z.range_m < INF) || !std::isfinite(z.bearing_rad)) return false;
+  const Vec2 p_base = z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad));
+  e = Echo{};
+  // The body's centre is behind the echo, seen from the robot.
+  e.point_m = pose.toParent(p_base + params_.body_radius_m * p_base.normalized());
+  for (const SonarConfig& so : sonars_)
+  {
+    const Vec2 axis(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
+    const Vec2 rel = p_base - Vec2(so.x_m, so.y_m);
+    const double along = rel.dot(axis);
+    if (!(along > 0.0) || std::fabs(axis.x() * rel.y() - axis.y() * rel.x()) > 1e-6) continue;
+    e.centre_m = pose.toParent(Vec2(so.x_m, so.y_m));
+    e.radius_m = along + params_.body_radius_m;
+    e.yaw_rad = wrapAngle(so.yaw_rad + pose.yaw_rad);
+    e.axis = Vec2(std::cos(e.yaw_rad), std::sin(e.yaw_rad));
+    e.cone_half_rad = 0.5 * so.fov_rad;
+    e.cos_cone_half = std::cos(e.cone_half_rad);
+    // The body's centre may lie beyond the cone's edge by its own angular radius.
+    e.half_rad = 0.5 * so.fov_rad + std::asin(std::min(1.0, params_.body_radius_m / e.radius_m));
+    return true;
+  }
+  // Off every axis: fusion's held echo (TemporalParams::echo_hold_s), where
+  // the person was, not where they are: no measurement.
+  return sonars_.empty();
+}
+
 void WalkerTracker::update(const Pose2& pose, const Perception& perception, double now_s)
 {
   if (!std::isfinite(now_s) || !pose.isFinite()) return;
@@ -90,32 +121,9 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
   echoes_.clear();
   for (const ZoneReport& z : perception.zones)
   {
-    if (z.decision != ZoneClass::HUMAN || z.planar || (params_.arrived_only && !z.arrived) || !(z.range_m < INF) ||
-        !std::isfinite(z.bearing_rad))
-      continue;
-    const Vec2 p_base = z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad));
     Echo e;
-    // The body's centre is behind the echo, seen from the robot.
-    e.point_m = pose.toParent(p_base + params_.body_radius_m * p_base.normalized());
-    for (const SonarConfig& so : sonars_)
-    {
-      const Vec2 axis(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
-      const Vec2 rel = p_base - Vec2(so.x_m, so.y_m);
-      const double along = rel.dot(axis);
-      if (!(along > 0.0) || std::fabs(axis.x() * rel.y() - axis.y() * rel.x()) > 1e-6) continue;
-      e.centre_m = pose.toParent(Vec2(so.x_m, so.y_m));
-      e.radius_m = along + params_.body_radius_m;
-      e.yaw_rad = wrapAngle(so.yaw_rad + pose.yaw_rad);
-      e.axis = Vec2(std::cos(e.yaw_rad), std::sin(e.yaw_rad));
-      e.cone_half_rad = 0.5 * so.fov_rad;
-      e.cos_cone_half = std::cos(e.cone_half_rad);
-      // The body's centre may lie beyond the cone's edge by its own angular radius.
-      e.half_rad = 0.5 * so.fov_rad + std::asin(std::min(1.0, params_.body_radius_m / e.radius_m));
-      break;
-    }
-    // Off every axis: fusion's held echo (TemporalParams::echo_hold_s), where
-    // the person was, not where they are: no measurement.
-    if (!sonars_.empty() && !(e.half_rad > 0.0)) continue;
+    if (z.decision != ZoneClass::HUMAN || z.planar || (params_.arrived_only && !z.arrived) || !makeEcho(pose, z, e))
+      continue;
     bool merged = false;
     for (Echo& m : echoes_)
     {
@@ -200,25 +208,72 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
     }
 }
 
+double WalkerTracker::modelRange(const Echo& e, const Vec2& q, Vec2* grad) const
+{
+  const double r = params_.body_radius_m;
+  // The range the sonar measures of a disc of radius r centred at q: its
+  // nearest point inside the cone. Beyond the cone's edge by delta that is
+  // on the edge ray, farther than the disc's nearest point.
+  const Vec2 d = q - e.centre_m;
+  const double dist = std::max(d.norm(), 1e-6);
+  double range = dist - r, d_dist = 1.0, d_delta = 0.0;
+  Vec2 ddelta_dq = Vec2::Zero();
+  const double along = d.dot(e.axis), cross = e.axis.x() * d.y() - e.axis.y() * d.x();
+  if (along < e.cos_cone_half * dist)  // beyond the cone's edge (the angle only then)
+  {
+    const double delta = std::min(std::atan2(std::fabs(cross), along) - e.cone_half_rad, 1.5);
+    ddelta_dq = (cross > 0.0 ? 1.0 : -1.0) * Vec2(-d.y(), d.x()) / (dist * dist);
+    const double sn = std::sin(delta), cs = std::cos(delta), side = dist * sn;
+    if (side < r)
+    {
+      const double root = std::max(std::sqrt(r * r - side * side), 1e-3);
+      range = dist * cs - root;
+      d_dist = cs + dist * sn * sn / root;
+      d_delta = -dist * sn + dist * dist * sn * cs / root;
+    }
+    else
+    {
+      // Out of the cone altogether: a penalty that grows with the miss.
+      constexpr double OUTSIDE = 3.0;
+      range = dist * cs + OUTSIDE * (side - r);
+      d_dist = cs + OUTSIDE * sn;
+      d_delta = -dist * sn + OUTSIDE * dist * cs;
+    }
+  }
+  if (grad) *grad = (d_dist / dist) * d + d_delta * ddelta_dq;
+  return range;
+}
+
+double WalkerTracker::residual(const Echo& e, const Vec2& q) const
+{
+  if (!(e.half_rad > 0.0)) return (q - e.point_m).norm() / POINT_SIGMA_M;
+  // Echo::radius_m is the sonar's range plus the body's radius.
+  return (modelRange(e, q, nullptr) - (e.radius_m - params_.body_radius_m)) / params_.range_sigma_m;
+}
+
 double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& history, double now_s, const Vec2& p_m,
                               const Vec2& v_m_s, Eigen::Matrix4d* jtj, Eigen::Vector4d* jtr) const
 {
-  // Echoes merged between two beams are points, known to about this [m].
-  constexpr double POINT_SIGMA_M = 0.2;
   // A weak prior on the velocity: what the ranges do not tell is taken as standing [m/s].
   constexpr double SPEED_SIGMA_M_S = 1.5;
   const double r = params_.body_radius_m;
   double cost = 0.0;
   if (jtj) jtj->setZero();
   if (jtr) jtr->setZero();
+  // With fit_trim_sigma c, a Cauchy loss c^2 log(1 + r^2 / c^2): an echo of
+  // something else, many sigmas off, barely pulls the walk (its
+  // Gauss-Newton weight 1 / (1 + r^2 / c^2)).
+  const double c2 = params_.fit_trim_sigma * params_.fit_trim_sigma;
   // One residual (scaled to unit variance) with its gradient d/d(p, v).
   auto add = [&](double residual, const Vec2& d_dp, double tau) {
-    cost += residual * residual;
+    const double r2 = residual * residual;
+    cost += c2 > 0.0 ? c2 * std::log1p(r2 / c2) : r2;
     if (!jtj) return;
+    const double w = c2 > 0.0 ? 1.0 / (1.0 + r2 / c2) : 1.0;
     Eigen::Vector4d j;
     j << d_dp.x(), d_dp.y(), tau * d_dp.x(), tau * d_dp.y();
-    *jtj += j * j.transpose();
-    *jtr += j * residual;
+    *jtj += w * j * j.transpose();
+    *jtr += w * j * residual;
   };
   for (const auto& [stamp_s, e] : history)
   {
@@ -230,36 +285,8 @@ double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& histor
       add((q.y() - e.point_m.y()) / POINT_SIGMA_M, Vec2(0.0, 1.0 / POINT_SIGMA_M), tau);
       continue;
     }
-    // The range the sonar measures of a disc of radius r centred at q: its
-    // nearest point inside the cone. Beyond the cone's edge by delta that is
-    // on the edge ray, farther than the disc's nearest point.
-    const Vec2 d = q - e.centre_m;
-    const double dist = std::max(d.norm(), 1e-6);
-    double range = dist - r, d_dist = 1.0, d_delta = 0.0;
-    Vec2 ddelta_dq = Vec2::Zero();
-    const double along = d.dot(e.axis), cross = e.axis.x() * d.y() - e.axis.y() * d.x();
-    if (along < e.cos_cone_half * dist)  // beyond the cone's edge (the angle only then)
-    {
-      const double delta = std::min(std::atan2(std::fabs(cross), along) - e.cone_half_rad, 1.5);
-      ddelta_dq = (cross > 0.0 ? 1.0 : -1.0) * Vec2(-d.y(), d.x()) / (dist * dist);
-      const double sn = std::sin(delta), cs = std::cos(delta), side = dist * sn;
-      if (side < r)
-      {
-        const double root = std::max(std::sqrt(r * r - side * side), 1e-3);
-        range = dist * cs - root;
-        d_dist = cs + dist * sn * sn / root;
-        d_delta = -dist * sn + dist * dist * sn * cs / root;
-      }
-      else
-      {
-        // Out of the cone altogether: a penalty that grows with the miss.
-        constexpr double OUTSIDE = 3.0;
-        range = dist * cs + OUTSIDE * (side - r);
-        d_dist = cs + OUTSIDE * sn;
-        d_delta = -dist * sn + OUTSIDE * dist * cs;
-      }
-    }
-    const Vec2 g = (d_dist / dist) * d + d_delta * ddelta_dq;
+    Vec2 g;
+    const double range = modelRange(e, q, &g);
     const double measured = e.radius_m - r;  // Echo::radius_m is the sonar's range plus r
     add((range - measured) / params_.range_sigma_m, g / params_.range_sigma_m, tau);
   }
@@ -272,11 +299,42 @@ double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& histor
   return cost + v_m_s.squaredNorm() / (SPEED_SIGMA_M_S * SPEED_SIGMA_M_S);
 }
 
+double WalkerTracker::descend(const std::vector<std::pair<double, Echo>>& history, double now_s, Vec2& p_m,
+                              Vec2& v_m_s) const
+{
+  constexpr int ITERATIONS = 8;
+  Eigen::Matrix4d jtj, jtj_new;
+  Eigen::Vector4d jtr, jtr_new;
+  double cost = fitCost(history, now_s, p_m, v_m_s, &jtj, &jtr);
+  double lambda = 1e-3 * jtj.trace();
+  for (int it = 0; it < ITERATIONS; ++it)
+  {
+    Eigen::Matrix4d a = jtj;
+    a.diagonal().array() += lambda;
+    const Eigen::Vector4d step = a.ldlt().solve(-jtr);
+    const Vec2 p_new = p_m + step.head<2>(), v_new = v_m_s + step.tail<2>();
+    const double c = fitCost(history, now_s, p_new, v_new, &jtj_new, &jtr_new);
+    if (!(c < cost))
+    {
+      lambda *= 10.0;
+      continue;
+    }
+    const bool converged = cost - c <= 1e-6 * cost;
+    p_m = p_new;
+    v_m_s = v_new;
+    cost = c;
+    jtj = jtj_new;  // an accepted step's normal equations are the next step's
+    jtr = jtr_new;
+    lambda *= 0.3;
+    if (converged) break;
+  }
+  return cost;
+}
+
 void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history,
                           double now_s) const
 {
   constexpr std::size_t MIN_ECHOES = 8;
-  constexpr int ITERATIONS = 8;
   // Across the line of sight, how fast someone walks shows in the ranges
   // sooner than to which side: start from the track, from its velocity
   // across mirrored, and from +-1 m/s across, and keep the best fit.
@@ -298,8 +356,6 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
                          v_along - ACROSS_START_M_S * across};
   double best_cost = INF;
   Vec2 best_p = track.position_m, best_v = v0;
-  Eigen::Matrix4d jtj, jtj_new;
-  Eigen::Vector4d jtr, jtr_new;
   // A track the last fit explained starts from where that fit put it, but
   // every RESTART_S all starts are tried again: a fit good enough can still
   // be the mirror image, until the person crosses into another cone.
@@ -310,32 +366,8 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
   const int n_starts = restart ? 4 : 1;
   for (int k = 0; k < n_starts; ++k)
   {
-    const Vec2& start = starts[k];
-    // Levenberg-Marquardt from each start.
-    Vec2 p = track.position_m, v = start;
-    double cost = fitCost(history, now_s, p, v, &jtj, &jtr);
-    double lambda = 1e-3 * jtj.trace();
-    for (int it = 0; it < ITERATIONS; ++it)
-    {
-      Eigen::Matrix4d a = jtj;
-      a.diagonal().array() += lambda;
-      const Eigen::Vector4d step = a.ldlt().solve(-jtr);
-      const Vec2 p_new = p + step.head<2>(), v_new = v + step.tail<2>();
-      const double c = fitCost(history, now_s, p_new, v_new, &jtj_new, &jtr_new);
-      if (!(c < cost))
-      {
-        lambda *= 10.0;
-        continue;
-      }
-      const bool converged = cost - c <= 1e-6 * cost;
-      p = p_new;
-      v = v_new;
-      cost = c;
-      jtj = jtj_new;
-      jtr = jtr_new;
-      lambda *= 0.3;
-      if (converged) break;
-    }
+    Vec2 p = track.position_m, v = starts[k];
+    const double cost = descend(history, now_s, p, v);
     if (cost < best_cost)
     {
       best_cost = cost;
@@ -344,11 +376,27 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
     }
   }
   if (!best_p.allFinite() || !best_v.allFinite()) return;
+  // The fit's residual: over every echo, or with fit_trim_sigma over those
+  // it explains, which must be at least half of them.
+  double rms2 = best_cost / static_cast<double>(history.size());
+  if (params_.fit_trim_sigma > 0.0)
+  {
+    double sum2 = 0.0;
+    std::size_t inliers = 0;
+    for (const auto& [stamp_s, e] : history)
+    {
+      const double r = residual(e, best_p + (stamp_s - now_s) * best_v);
+      if (std::fabs(r) > params_.fit_trim_sigma) continue;
+      sum2 += r * r;
+      ++inliers;
+    }
+    rms2 = inliers >= MIN_ECHOES && 2 * inliers >= history.size() ? sum2 / static_cast<double>(inliers) : INF;
+  }
   const double speed = best_v.norm();
   if (speed > params_.max_speed_m_s) best_v *= params_.max_speed_m_s / speed;
   track.position_m = best_p;
   track.velocity_m_s = best_v;
-  track.fit_rms_m = params_.range_sigma_m * std::sqrt(best_cost / static_cast<double>(history.size()));
+  track.fit_rms_m = params_.range_sigma_m * std::sqrt(rms2);
 }
 
 PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,

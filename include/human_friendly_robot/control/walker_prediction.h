@@ -15,7 +15,8 @@
 /// few seconds of ranges as a walk at constant velocity, with the range a
 /// cone measures of a body partly beyond its edge: how the range curves and
 /// how it grows at the edges tell the velocity across the line of sight,
-/// and a walk the ranges do not fit is not believed. chooseCommand() predicts the
+/// and a walk the ranges do not fit is not believed. The fit is robust: an
+/// echo of a wall or a neighbour taken for the person barely moves it. chooseCommand() predicts the
 /// robot (its ramps included) and each walker (constant velocity) over a
 /// short horizon and, when the controller's command would come too close,
 /// takes the nearest command that keeps clear (the one that keeps most
@@ -58,12 +59,21 @@ struct PredictionParams
   /// the robot moves, two people taken as one, someone turning). With the
   /// fit, false tracks cost contacts (docs/benchmark.md, "Fifteenth round").
   double max_fit_rms_m = 0.021;
+  /// > 0: the fit is robust (a Cauchy loss of this scale, in standard
+  /// deviations: range_sigma_m, a merged point's 0.2 m), and its residual
+  /// (max_fit_rms_m) is taken over the echoes it misses by at most this,
+  /// which must be at least half of them; 0: least squares over every echo.
+  /// Taking every HUMAN echo (arrived_only false), a track then keeps its
+  /// person when a wall or a neighbour lends it an echo (docs/benchmark.md,
+  /// "Sixteenth round").
+  double fit_trim_sigma = 2.0;
   /// true: tracks start and continue only from HUMAN echoes that arrived
   /// where the sonars had seen free space (fusion's still-person memory);
-  /// false: from every HUMAN echo off a wall line. With false, 38 % of the
-  /// moving tracks are more than 1 m from everyone, but dropping those
-  /// changes no count (docs/benchmark.md, "Fourteenth round").
-  bool arrived_only = true;
+  /// false: from every HUMAN echo off a wall line. Those come in more of a
+  /// person's frames, and walls' too: a quarter of the moving tracks are
+  /// more than 1 m from everyone, but dropping those changes no count
+  /// (docs/benchmark.md, "Fourteenth round", "Sixteenth round").
+  bool arrived_only = false;
   /// A person's body is taken as a disc this wide behind their nearest echo
   /// [m], >= 0: its centre moves as they walk, the echo also as the robot
   /// moves round them.
@@ -88,8 +98,9 @@ struct WalkerTrack
   Vec2 velocity_m_s = Vec2::Zero();  ///< in odom [m/s]
   double first_s = 0.0;              ///< first seen [s]
   double last_s = 0.0;               ///< last updated by an echo [s]
-  /// RMS of the last fit's scaled residuals (its weak speed prior included)
-  /// times PredictionParams::range_sigma_m [m]; +inf before the first fit.
+  /// RMS of the last fit's scaled residuals (with fit_trim_sigma over the
+  /// echoes it explains; without, its weak speed prior included) times
+  /// PredictionParams::range_sigma_m [m]; +inf before the first fit.
   double fit_rms_m = std::numeric_limits<double>::infinity();
 };
 
@@ -140,6 +151,10 @@ private:
     Vec2 axis = Vec2::UnitX();   ///< the sonar's axis in odom (unit)
     int count = 1;       ///< echoes merged into point_m
   };
+  /// @p z's echo in odom (@p pose); false when it has none or lies on no sonar's axis.
+  bool makeEcho(const Pose2& pose, const ZoneReport& z, Echo& e) const;
+  /// The range the sonar of @p e measures of a body centred at @p q [m], and its gradient.
+  double modelRange(const Echo& e, const Vec2& q, Vec2* grad) const;
   /// The point of @p e nearest to @p q.
   static Vec2 nearestOn(const Echo& e, const Vec2& q);
   /// Smallest distance from the arc of the last of @p history, moved by
@@ -150,6 +165,12 @@ private:
   /// normal equations of (p, v).
   double fitCost(const std::vector<std::pair<double, Echo>>& history, double now_s, const Vec2& p_m,
                  const Vec2& v_m_s, Eigen::Matrix4d* jtj, Eigen::Vector4d* jtr) const;
+  /// @p e's residual for a body centred at @p q, in standard deviations
+  /// (a point's: its distance).
+  double residual(const Echo& e, const Vec2& q) const;
+  /// Levenberg-Marquardt on fitCost() from (@p p_m, @p v_m_s), left at the
+  /// best found; returns its cost.
+  double descend(const std::vector<std::pair<double, Echo>>& history, double now_s, Vec2& p_m, Vec2& v_m_s) const;
   /// Refits @p track to @p history (fit_window_s).
   void refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history, double now_s) const;
 

@@ -52,11 +52,13 @@ TEST(PredictionParams, TheFitsValuesAreChecked)
   p.fit_min_s = 4.0;  // longer than the window
   p.range_sigma_m = 0.0;
   p.max_fit_rms_m = std::nan("");
+  p.fit_trim_sigma = -1.0;
   const std::vector<std::string> e = p.validate();
-  ASSERT_EQ(e.size(), 3u);
+  ASSERT_EQ(e.size(), 4u);
   EXPECT_EQ(e[0], "fit_min_s must be in [0, fit_window_s]");
   EXPECT_EQ(e[1], "range_sigma_m must be > 0 m");
   EXPECT_EQ(e[2], "max_fit_rms_m must be > 0 m");
+  EXPECT_EQ(e[3], "fit_trim_sigma must be >= 0");
 }
 
 TEST(WalkerTracker, LearnsAWalkersVelocityFromPointEchoes)
@@ -99,9 +101,11 @@ TEST(WalkerTracker, FollowsInOdomWhileTheRobotMoves)
   EXPECT_LT(tracker.tracks()[0].velocity_m_s.norm(), 1e-6);
 }
 
-TEST(WalkerTracker, IgnoresWallsAndWhatWasNeverSeenFree)
+TEST(WalkerTracker, WithArrivedOnlyIgnoresWallsAndWhatWasNeverSeenFree)
 {
-  WalkerTracker tracker(PredictionParams{}, {});
+  PredictionParams params;
+  params.arrived_only = true;
+  WalkerTracker tracker(params, {});
   Perception p = eightZones(0.0);
   seePerson(p, Vec2(1.5, 0.0), /*arrived=*/false);  // fusion never saw that place free: a wall
   tracker.update(Pose2{}, p, 0.0);
@@ -117,10 +121,10 @@ TEST(WalkerTracker, IgnoresWallsAndWhatWasNeverSeenFree)
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
-TEST(WalkerTracker, WithoutArrivedOnlyTakesEveryHumanEchoOffWallLines)
+TEST(WalkerTracker, ByDefaultTakesEveryHumanEchoOffWallLines)
 {
-  PredictionParams params;
-  params.arrived_only = false;
+  const PredictionParams params;
+  ASSERT_FALSE(params.arrived_only);
   WalkerTracker tracker(params, {});
   Perception p = eightZones(0.0);
   seePerson(p, Vec2(1.5, 0.0), /*arrived=*/false);
@@ -249,6 +253,7 @@ TEST(WalkerTracker, ATrackTheFitDoesNotExplainIsNotBelieved)
   auto track = [](double max_fit_rms_m) {
     PredictionParams params;
     params.max_fit_rms_m = max_fit_rms_m;
+    params.fit_trim_sigma = 0.0;  // the gate alone
     const WalkerTracker tracker = follow(params, [](int k, double) { return Vec2(1.6 + 0.2 * (k % 2), 0.0); }, 1.5);
     EXPECT_EQ(tracker.tracks().size(), 1u);
     return tracker.tracks().empty() ? WalkerTrack{} : tracker.tracks()[0];
@@ -259,6 +264,39 @@ TEST(WalkerTracker, ATrackTheFitDoesNotExplainIsNotBelieved)
   PredictionParams lax;
   lax.max_fit_rms_m = 1.0;
   EXPECT_TRUE(WalkerTracker(lax, test::robot().sonars).confident(track(lax.max_fit_rms_m)));
+}
+
+TEST(WalkerTracker, AnEchoOfSomethingElseLeavesTheTrack)
+{
+  // The young track's walk, but every fourth frame the cone that sees the
+  // person reports something 0.25 m nearer (within the gate): a wall beside
+  // them, a neighbour. Fitted by least squares, the walk is not believed;
+  // fitted robustly (fit_trim_sigma), it is, and well estimated.
+  const Vec2 start(1.6, -0.9), velocity(0.0, 0.8);
+  const double end_s = 1.5;
+  auto track = [&](double fit_trim_sigma) {
+    PredictionParams params;
+    params.fit_trim_sigma = fit_trim_sigma;
+    WalkerTracker tracker(params, test::robot().sonars);
+    for (int k = 0; k * test::DT_S <= end_s + 1e-9; ++k)
+    {
+      const double t = k * test::DT_S;
+      Perception p = coneView(start + t * velocity, t);
+      if (k % 4 == 3)
+        for (ZoneReport& z : p.zones)
+          if (z.decision == ZoneClass::HUMAN) z.range_m -= 0.25;
+      tracker.update(Pose2{}, p, t);
+    }
+    EXPECT_EQ(tracker.tracks().size(), 1u);
+    return std::make_pair(tracker, tracker.tracks().empty() ? WalkerTrack{} : tracker.tracks()[0]);
+  };
+  const auto [kept_all, all] = track(0.0);
+  EXPECT_FALSE(kept_all.confident(all)) << all.fit_rms_m;
+  const auto [trimmed, w] = track(PredictionParams{}.fit_trim_sigma);
+  EXPECT_TRUE(trimmed.confident(w)) << w.fit_rms_m;
+  EXPECT_LT((w.velocity_m_s - velocity).norm(), 0.05) << w.velocity_m_s.transpose();
+  EXPECT_LT((w.position_m - (start + end_s * velocity)).norm(), 0.05) << w.position_m.transpose();
+  EXPECT_LT(w.fit_rms_m, 0.01);
 }
 
 TEST(WalkerTracker, DropsUnseenTracksAndClearsWhenTimeGoesBack)
