@@ -7,16 +7,17 @@
 /// faster than itself, and the scripted walkers of the benchmark do not step
 /// aside (scripts/contact_analysis: every contact is a person walking into a
 /// robot that is nearly stopped). WalkerTracker follows the HUMAN echoes
-/// that fusion saw arrive (not walls) in odom, as body centres. An echo says
-/// only that the body is at its range somewhere across the sonar's cone
-/// (fusion puts it on the axis), so a track is updated with the point of
-/// that arc nearest to its prediction and an echo in the neighbouring cone
-/// continues the same track. Each frame the track is refitted to its last
-/// few seconds of ranges as a walk at constant velocity, with the range a
-/// cone measures of a body partly beyond its edge: how the range curves and
-/// how it grows at the edges tell the velocity across the line of sight,
-/// and a walk the ranges do not fit is not believed. The fit is robust: an
-/// echo of a wall or a neighbour taken for the person barely moves it. chooseCommand() predicts the
+/// off wall lines (by default also those fusion did not see arrive) in
+/// odom, as body centres. An echo says only that the body is at its range
+/// somewhere across the sonar's cone (fusion puts it on the axis), so a
+/// track is updated with the point of that arc nearest to its prediction
+/// and an echo in the neighbouring cone continues the same track. Each
+/// frame the track is refitted to its last few seconds of ranges as a walk
+/// at constant velocity, with the range a cone measures of a body partly
+/// beyond its edge: how the range curves and how it grows at the edges tell
+/// the velocity across the line of sight. The fit is robust, so an echo of
+/// a wall or a neighbour taken for the person barely moves it, and a walk
+/// the ranges do not fit is not believed. chooseCommand() predicts the
 /// robot (its ramps included) and each walker (constant velocity) over a
 /// short horizon and, when the controller's command would come too close,
 /// takes the nearest command that keeps clear (the one that keeps most
