@@ -244,11 +244,13 @@ double WalkerTracker::modelRange(const Echo& e, const Vec2& q, Vec2* grad) const
   return range;
 }
 
-double WalkerTracker::residual(const Echo& e, const Vec2& q) const
+double WalkerTracker::residual(const Echo& e, const Vec2& q, Vec2* grad) const
 {
   if (!(e.half_rad > 0.0)) return (q - e.point_m).norm() / POINT_SIGMA_M;
   // Echo::radius_m is the sonar's range plus the body's radius.
-  return (modelRange(e, q, nullptr) - (e.radius_m - params_.body_radius_m)) / params_.range_sigma_m;
+  const double r = (modelRange(e, q, grad) - (e.radius_m - params_.body_radius_m)) / params_.range_sigma_m;
+  if (grad) *grad /= params_.range_sigma_m;
+  return r;
 }
 
 double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& history, double now_s, const Vec2& p_m,
@@ -256,7 +258,6 @@ double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& histor
 {
   // A weak prior on the velocity: what the ranges do not tell is taken as standing [m/s].
   constexpr double SPEED_SIGMA_M_S = 1.5;
-  const double r = params_.body_radius_m;
   double cost = 0.0;
   if (jtj) jtj->setZero();
   if (jtr) jtr->setZero();
@@ -286,9 +287,8 @@ double WalkerTracker::fitCost(const std::vector<std::pair<double, Echo>>& histor
       continue;
     }
     Vec2 g;
-    const double range = modelRange(e, q, &g);
-    const double measured = e.radius_m - r;  // Echo::radius_m is the sonar's range plus r
-    add((range - measured) / params_.range_sigma_m, g / params_.range_sigma_m, tau);
+    const double res = residual(e, q, &g);
+    add(res, g, tau);
   }
   if (jtj)
     for (int a = 0; a < 2; ++a)
@@ -385,7 +385,7 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
     std::size_t inliers = 0;
     for (const auto& [stamp_s, e] : history)
     {
-      const double r = residual(e, best_p + (stamp_s - now_s) * best_v);
+      const double r = residual(e, best_p + (stamp_s - now_s) * best_v, nullptr);
       if (std::fabs(r) > params_.fit_trim_sigma) continue;
       sum2 += r * r;
       ++inliers;

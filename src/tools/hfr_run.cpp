@@ -20,7 +20,8 @@
 // walker prediction dodges (1/0), the confident walkers it tracks (world
 // frame, "x y vx vy" each), per zone whether its echo arrived where the
 // sonars saw free space (a), lies on a line with its neighbours (p), both (b)
-// or neither (.): the tracker takes only the HUMAN echoes marked a; and all of
+// or neither (.): the tracker takes the HUMAN echoes not marked p or b (with
+// vpf/prediction/arrived_only only those marked a); and all of
 // the tracker's tracks ("x y vx vy age_s fit_rms_m confident" each; fit_rms_m
 // -1 before the first fit).
 //
@@ -215,7 +216,7 @@ int usage(const char* why)
                "               [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state]]\n"
                "               [--walker-truth-delay S]\n"
                "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n"
-               "estimates (all, those fusion saw as HUMAN, those by the echoes the tracker takes), or its\n"
+               "estimates (all, those fusion saw as HUMAN, those by arrived echoes off wall lines), or its\n"
                "tracker's tracks near a person (matched), with their velocity or position too from the simulator\n",
                why);
   return 2;

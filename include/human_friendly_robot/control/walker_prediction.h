@@ -167,8 +167,8 @@ private:
   double fitCost(const std::vector<std::pair<double, Echo>>& history, double now_s, const Vec2& p_m,
                  const Vec2& v_m_s, Eigen::Matrix4d* jtj, Eigen::Vector4d* jtr) const;
   /// @p e's residual for a body centred at @p q, in standard deviations
-  /// (a point's: its distance).
-  double residual(const Echo& e, const Vec2& q) const;
+  /// (a point's: its distance), with a range's gradient in @p grad.
+  double residual(const Echo& e, const Vec2& q, Vec2* grad) const;
   /// Levenberg-Marquardt on fitCost() from (@p p_m, @p v_m_s), left at the
   /// best found; returns its cost.
   double descend(const std::vector<std::pair<double, Echo>>& history, double now_s, Vec2& p_m, Vec2& v_m_s) const;

@@ -48,7 +48,7 @@ struct WalkerTruth
     TRACKER = 0,    ///< the controller's own tracker, as the nodelets run it
     ALL = 1,        ///< every person, wherever they are
     SEEN = 2,       ///< the people a HUMAN zone's echo lay on lately (see runInProcess())
-    TRACKABLE = 3,  ///< the same, counting only the echoes the tracker takes (arrived, not planar)
+    TRACKABLE = 3,  ///< the same, counting only arrived echoes off wall lines (the tracker's with arrived_only)
     /// The tracker's own confident tracks, only those within NEAR_PERSON_M
     /// of a person's body (no false tracks), as the tracker estimates them.
     MATCHED = 4,
