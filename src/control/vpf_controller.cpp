@@ -486,12 +486,19 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   PredictionScene& scene = walker_scene_;
   scene.walker_positions.clear();
   scene.walker_velocities.clear();
+  scene.walker_paths.clear();
   scene.statics.clear();
   for (const WalkerTrack& t : has_walker_override_ ? walker_override_ : walkers_.tracks())
   {
-    if ((!has_walker_override_ && !walkers_.confident(t)) || t.velocity_m_s.norm() < p.min_walker_speed_m_s) continue;
+    // Someone standing whose path goes on is a walker too.
+    const bool moves = t.velocity_m_s.norm() >= p.min_walker_speed_m_s ||
+                       (!t.path_m.empty() &&
+                        (t.path_m.back() - t.position_m).norm() >= p.min_walker_speed_m_s * p.horizon_s);
+    if ((!has_walker_override_ && !walkers_.confident(t)) || !moves) continue;
     scene.walker_positions.push_back(state.pose.toLocal(t.position_m));
     scene.walker_velocities.push_back(state.pose.rotateToLocal(t.velocity_m_s));
+    scene.walker_paths.emplace_back();
+    for (const Vec2& q : t.path_m) scene.walker_paths.back().push_back(state.pose.toLocal(q));
   }
   if (scene.walker_positions.empty()) return;
   // Everything else the sonars see stands still; a walker's own echo is not

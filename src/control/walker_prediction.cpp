@@ -418,7 +418,9 @@ PredictedClearance predictClearance(const PredictionParams& params, const LimitP
     const double t = k * dt;
     for (std::size_t i = 0; i < scene.walker_positions.size(); ++i)
     {
-      const Vec2 w = scene.walker_positions[i] + t * scene.walker_velocities[i];
+      const std::vector<Vec2>* path = i < scene.walker_paths.size() ? &scene.walker_paths[i] : nullptr;
+      const Vec2 w = path && !path->empty() ? (*path)[std::min<std::size_t>(k, path->size()) - 1]
+                                            : Vec2(scene.walker_positions[i] + t * scene.walker_velocities[i]);
       c.walkers_m = std::min(c.walkers_m, std::hypot(w.x() - x, w.y() - y) - params.body_radius_m);
     }
     for (const Vec2& s : scene.statics) c.statics_m = std::min(c.statics_m, std::hypot(s.x() - x, s.y() - y));

@@ -28,7 +28,10 @@ bool correctsTracks(WalkerTruth::Source s)
 class TruthWalkers
 {
 public:
-  TruthWalkers(const WalkerTruth& truth, double coast_s) : truth_(truth), coast_s_(coast_s) {}
+  TruthWalkers(const WalkerTruth& truth, const control::PredictionParams& prediction, double robot_radius_m)
+    : truth_(truth), prediction_(prediction), robot_radius_m_(robot_radius_m)
+  {
+  }
 
   /// The walkers, in odom (the start pose's frame, drift aside), for the
   /// frame the simulator is at; @p seen is fusion's last perception.
@@ -43,22 +46,47 @@ public:
     for (std::size_t i = 0; i < humans.size(); ++i)
     {
       const sim::HumanState& h = humans[i];
-      if (truth_.source != WalkerTruth::Source::ALL)
+      if (truth_.source == WalkerTruth::Source::SEEN || truth_.source == WalkerTruth::Source::TRACKABLE)
       {
         if (seenNow(sim, seen, h))
         {
-          if (now_s - last_s_[i] > coast_s_) first_s_[i] = now_s;
+          if (now_s - last_s_[i] > prediction_.coast_s) first_s_[i] = now_s;
           last_s_[i] = now_s;
         }
-        if (now_s - last_s_[i] > coast_s_ || now_s - first_s_[i] < truth_.delay_s) continue;
+        if (now_s - last_s_[i] > prediction_.coast_s || now_s - first_s_[i] < truth_.delay_s) continue;
       }
       tracks_.push_back(control::WalkerTrack{robot_start.toLocal(h.position_m),
                                              robot_start.rotateToLocal(h.velocity_m_s), -INF, INF});
     }
+    if (truth_.source == WalkerTruth::Source::FUTURE) addPaths(sim, robot_start);
     return tracks_;
   }
 
 private:
+  /// Each person's path over the prediction's horizon: the simulator's
+  /// people walked on in a copy of its world (the robot held where it is),
+  /// for known_s, then on at their last velocity.
+  void addPaths(const sim::Simulator& sim, const Pose2& robot_start)
+  {
+    const double dt = prediction_.step_s;
+    const int steps = static_cast<int>(std::ceil(prediction_.horizon_s / dt - 1e-9));
+    const int known = static_cast<int>(std::min<double>(steps, std::floor(truth_.known_s / dt + 1e-9)));
+    sim::World world = sim.world();
+    for (int k = 0; k < known; ++k)
+    {
+      world.stepHumans(dt, sim.robotPose().position(), robot_radius_m_);
+      for (std::size_t i = 0; i < tracks_.size(); ++i)
+        tracks_[i].path_m.push_back(robot_start.toLocal(world.humans()[i].position_m));
+    }
+    for (control::WalkerTrack& t : tracks_)
+    {
+      const std::size_t n = t.path_m.size();
+      const Vec2 last = n > 0 ? t.path_m[n - 1] : t.position_m;
+      const Vec2 v = n > 0 ? Vec2((last - (n > 1 ? t.path_m[n - 2] : t.position_m)) / dt) : t.velocity_m_s;
+      for (int k = known; k < steps; ++k) t.path_m.push_back(last + ((k + 1 - known) * dt) * v);
+    }
+  }
+
   bool seenNow(const sim::Simulator& sim, const Perception& seen, const sim::HumanState& h) const
   {
     for (const ZoneReport& z : seen.zones)
@@ -71,7 +99,8 @@ private:
   }
 
   WalkerTruth truth_;
-  double coast_s_;
+  control::PredictionParams prediction_;
+  double robot_radius_m_;
   std::vector<double> first_s_, last_s_;  ///< per person: the current sighting's start, the last sighting [s]
   std::vector<control::WalkerTrack> tracks_;
 };
@@ -136,7 +165,7 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
   Pipeline pipeline(params);
   pipeline.setGoal(scenario.robot_start.toLocal(scenario.goal_m));
   sim::DetectionCounts detection;
-  TruthWalkers truth(params.walker_truth, params.vpf.prediction.coast_s);
+  TruthWalkers truth(params.walker_truth, params.vpf.prediction, params.robot.radius_m);
   const bool matched = correctsTracks(params.walker_truth.source);
   std::vector<control::WalkerTrack> confident;
   while (!simulator.done())

@@ -3,6 +3,7 @@
 #include "human_friendly_robot/bridge/fusion_input.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hfr::pipeline {
@@ -31,6 +32,9 @@ std::vector<std::string> WalkerTruth::validate() const
   if (!(std::isfinite(delay_s) && delay_s >= 0.0)) e.push_back("walker_truth.delay_s must be finite and >= 0 s");
   if (delay_s > 0.0 && source != Source::SEEN && source != Source::TRACKABLE)
     e.push_back("walker_truth.delay_s needs source seen or trackable");
+  if (!(known_s >= 0.0)) e.push_back("walker_truth.known_s must be >= 0 s");
+  if (known_s != std::numeric_limits<double>::infinity() && source != Source::FUTURE)
+    e.push_back("walker_truth.known_s needs source future");
   return e;
 }
 

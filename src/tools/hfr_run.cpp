@@ -6,8 +6,8 @@
 //   hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack]
 //           [--controller vpf|vpf_no_priority|apf] [--seeds N] [--results FILE]
 //           [--render FILE.avi|DIR] [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]
-//           [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state]]
-//           [--walker-truth-delay S]
+//           [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future]]
+//           [--walker-truth-delay S] [--walker-truth-known S]
 //
 // --trace (in process) writes one CSV row per sensor frame: the ground truth
 // (robot pose, human positions), fusion's zone decisions (one letter per zone:
@@ -31,7 +31,11 @@
 // the tracker takes (trackable), after --walker-truth-delay S [s] of sightings;
 // or the tracker's own confident tracks near a person, without its false
 // tracks (matched), also with the person's true velocity (matched-velocity)
-// or position and velocity (matched-state), one frame late.
+// or position and velocity (matched-state), one frame late; or every person
+// with the path they will walk over the prediction's horizon (future; the
+// simulator's for --walker-truth-known S [s], default all of it, then at
+// their last velocity), which tells what the dodge could do with prediction
+// no tracker can give.
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -213,11 +217,12 @@ int usage(const char* why)
                "%s\nusage: hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack] [--seeds N]\n"
                "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
                "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]\n"
-               "               [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state]]\n"
-               "               [--walker-truth-delay S]\n"
+               "               [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future]]\n"
+               "               [--walker-truth-delay S] [--walker-truth-known S]\n"
                "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n"
                "estimates (all, those fusion saw as HUMAN, those by arrived echoes off wall lines), or its\n"
-               "tracker's tracks near a person (matched), with their velocity or position too from the simulator\n",
+               "tracker's tracks near a person (matched), with their velocity or position too from the simulator,\n"
+               "or every person with the path they will walk (future; known for S s, then constant velocity)\n",
                why);
   return 2;
 }
@@ -316,7 +321,8 @@ int main(int argc, char** argv)
       else if (from == "matched") o.walker_truth.source = Source::MATCHED;
       else if (from == "matched-velocity") o.walker_truth.source = Source::MATCHED_VELOCITY;
       else if (from == "matched-state") o.walker_truth.source = Source::MATCHED_STATE;
-      else return usage("--walker-truth=all|seen|trackable|matched|matched-velocity|matched-state");
+      else if (from == "future") o.walker_truth.source = Source::FUTURE;
+      else return usage("--walker-truth=all|seen|trackable|matched|matched-velocity|matched-state|future");
     }
     else if (a == "--walker-truth-delay")
     {
@@ -324,6 +330,13 @@ int main(int argc, char** argv)
       char* end = nullptr;
       o.walker_truth.delay_s = std::strtod(v.c_str(), &end);
       if (v.empty() || *end != '\0') return usage(("--walker-truth-delay: not a number of seconds: " + v).c_str());
+    }
+    else if (a == "--walker-truth-known")
+    {
+      const std::string v = value();
+      char* end = nullptr;
+      o.walker_truth.known_s = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0') return usage(("--walker-truth-known: not a number of seconds: " + v).c_str());
     }
     else if (a == "--controller") o.controller = value();
     else return usage(("unknown argument " + a).c_str());

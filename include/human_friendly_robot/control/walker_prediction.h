@@ -103,6 +103,11 @@ struct WalkerTrack
   /// echoes it explains; without, its weak speed prior included) times
   /// PredictionParams::range_sigma_m [m]; +inf before the first fit.
   double fit_rms_m = std::numeric_limits<double>::infinity();
+  /// Where they will be, in odom, at step_s, 2 step_s, ... ahead
+  /// (PredictionParams) when something knows better than constant velocity
+  /// (hfr_run --walker-truth=future); beyond its end, at its last point.
+  /// Empty: constant velocity, as the tracker predicts.
+  std::vector<Vec2> path_m = {};
 };
 
 class WalkerTracker
@@ -211,13 +216,14 @@ struct PredictionScene
 {
   std::vector<Vec2> walker_positions;
   std::vector<Vec2> walker_velocities;
+  std::vector<std::vector<Vec2>> walker_paths;  ///< per walker: WalkerTrack::path_m in base_link, or empty
   std::vector<Vec2> statics;
 };
 
 /// Clearances over the horizon when the robot, now at rest in its own
 /// frame with velocity (@p v0_m_s, @p omega0_rad_s), ramps to and holds
 /// (@p v_m_s, @p omega_rad_s) within @p limits and every walker keeps its
-/// velocity. Clearances are from the rim of a robot of @p robot_radius_m [m].
+/// velocity (or follows its path, when it has one). Clearances are from the rim of a robot of @p robot_radius_m [m].
 PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,
                                     double robot_radius_m, double v0_m_s, double omega0_rad_s, double v_m_s,
                                     double omega_rad_s, const PredictionScene& scene);

@@ -19,6 +19,7 @@
 #include "human_friendly_robot/control/vpf_controller.h"
 #include "human_friendly_robot/evidence/fusion_cycle.h"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,12 +55,20 @@ struct WalkerTruth
     MATCHED = 4,
     MATCHED_VELOCITY = 5,  ///< the same, each with its person's true velocity
     MATCHED_STATE = 6,     ///< the same, each with its person's true position and velocity
+    /// Every person with their path over the prediction's horizon
+    /// (WalkerTrack::path_m; see known_s): what no tracker can give, a
+    /// ceiling for the dodge itself.
+    FUTURE = 7,
   };
   Source source = Source::TRACKER;
   /// SEEN / TRACKABLE: a person is given only once seen this long without a
   /// gap longer than vpf.prediction.coast_s [s], >= 0 (a tracker's
   /// confirmation time: PredictionParams::min_track_age_s).
   double delay_s = 0.0;
+  /// FUTURE: the path is the simulator's for this long ahead (its people
+  /// walked on with the robot held still), then at their last velocity [s],
+  /// >= 0; 0 is constant velocity, as ALL.
+  double known_s = std::numeric_limits<double>::infinity();
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;

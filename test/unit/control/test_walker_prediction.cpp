@@ -332,6 +332,23 @@ TEST(PredictClearance, RampsTheRobotAndMovesTheWalkers)
   EXPECT_NEAR(c.walkers_m, -0.2 - BODY_M, 1e-9);
 }
 
+TEST(PredictClearance, AWalkerWithAPathFollowsItNotItsVelocity)
+{
+  PredictionParams params;  // 3 s horizon in 0.1 s steps
+  PredictionScene scene;
+  // Coming at the standing robot at 1 m/s from 2 m, but their path stops
+  // 1.0 m short of its centre after 1 s and then holds (beyond its end).
+  scene.walker_positions = {Vec2(2.0, 0.0)};
+  scene.walker_velocities = {Vec2(-1.0, 0.0)};
+  scene.walker_paths = {{}};
+  for (int k = 1; k <= 10; ++k) scene.walker_paths[0].push_back(Vec2(2.0 - 0.1 * k, 0.0));
+  const PredictedClearance c = predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.0, 0.0, scene);
+  EXPECT_NEAR(c.walkers_m, 1.0 - 0.2 - BODY_M, 1e-9);
+  // An empty path is constant velocity: they walk into the robot.
+  scene.walker_paths = {{}};
+  EXPECT_NEAR(predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.0, 0.0, scene).walkers_m, -0.2 - BODY_M, 1e-9);
+}
+
 TEST(ChooseCommand, KeepsAClearCommandAndReplacesOneIntoAWalkersPath)
 {
   const PredictionParams params;

@@ -81,6 +81,15 @@ TEST(InProcess, WalkerTruthGivesPeopleOnlyOnceSeenLongEnough)
   EXPECT_GT(dodges, 0);
   EXPECT_NE(run(Source::ALL, 0.0, dodges), off);
   EXPECT_GT(dodges, 0);
+  // Their path rather than their velocity: the walker turns at each end of
+  // the crossing, which constant velocity does not foresee.
+  const std::string all = run(Source::ALL, 0.0, dodges);
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE, 0.0};
+  dodges = 0;
+  EXPECT_NE(withoutWallTime(hfr::pipeline::runInProcess(
+                s, p, [&](const hfr::sim::Simulator&, const hfr::pipeline::Pipeline& pl) { dodges += pl.control().dodging; })),
+            all);
+  EXPECT_GT(dodges, 0);
 }
 
 TEST(InProcess, InvalidWalkerTruthIsRefused)
@@ -92,6 +101,12 @@ TEST(InProcess, InvalidWalkerTruthIsRefused)
   p.walker_truth = hfr::pipeline::WalkerTruth{Source::ALL, 1.0};  // ALL has no sightings to delay
   EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
   p.walker_truth = hfr::pipeline::WalkerTruth{Source::TRACKABLE, 1.0};
+  EXPECT_NO_THROW(hfr::pipeline::Pipeline{p});
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::ALL, 0.0, 1.0};  // only FUTURE has a path to know
+  EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE, 0.0, -0.5};
+  EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE, 0.0, 1.0};
   EXPECT_NO_THROW(hfr::pipeline::Pipeline{p});
 }
 
