@@ -223,7 +223,8 @@ struct PredictionScene
 /// Clearances over the horizon when the robot, now at rest in its own
 /// frame with velocity (@p v0_m_s, @p omega0_rad_s), ramps to and holds
 /// (@p v_m_s, @p omega_rad_s) within @p limits and every walker keeps its
-/// velocity (or follows its path, when it has one). Clearances are from the rim of a robot of @p robot_radius_m [m].
+/// velocity (or follows its path, when it has one). Clearances are from the
+/// rim of a robot of @p robot_radius_m [m].
 PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,
                                     double robot_radius_m, double v0_m_s, double omega0_rad_s, double v_m_s,
                                     double omega_rad_s, const PredictionScene& scene);
