@@ -18,7 +18,7 @@
 // cause, the velocity terms V_a, V_rephuman, V_roth and V_sum in the robot
 // frame ("x y" each), whether the stuck escape runs (1/0), whether the
 // walker prediction dodges (1/0), the confident walkers it tracks (world
-// frame, "x y vx vy" each), per zone whether its echo arrived where the
+// frame, "x y vx vy" each; under --walker-truth the walkers it was given), per zone whether its echo arrived where the
 // sonars saw free space (a), lies on a line with its neighbours (p), both (b)
 // or neither (.): the tracker takes the HUMAN echoes not marked p or b (with
 // vpf/prediction/arrived_only only those marked a); and all of
@@ -184,9 +184,20 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
     std::snprintf(buf, sizeof(buf), ",%.3f %.3f", v.x(), v.y());
     terms += buf;
   }
-  // Walkers followed for vpf/prediction, in the world frame: x y vx vy each.
-  // And every track, with its age, its fit's residual and whether it is believed.
+  // Walkers followed for vpf/prediction, in the world frame: x y vx vy each
+  // (under --walker-truth those it was given). And every track, with its
+  // age, its fit's residual and whether it is believed.
   std::string walkers, tracks;
+  auto addWalker = [&](const hfr::control::WalkerTrack& t) {
+    const hfr::Vec2 w = sc.robot_start.toParent(t.position_m);
+    const hfr::Vec2 v = sc.robot_start.rotateToParent(t.velocity_m_s);
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f", walkers.empty() ? "" : " ", w.x(), w.y(), v.x(), v.y());
+    walkers += buf;
+  };
+  const std::vector<hfr::control::WalkerTrack>* given = p.vpf().walkerOverride();
+  if (given)
+    for (const hfr::control::WalkerTrack& t : *given) addWalker(t);
   const hfr::control::WalkerTracker& tracker = p.vpf().walkers();
   for (const hfr::control::WalkerTrack& t : tracker.tracks())
   {
@@ -194,11 +205,7 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
     const hfr::Vec2 v = sc.robot_start.rotateToParent(t.velocity_m_s);
     const bool confident = tracker.confident(t);
     char buf[96];
-    if (confident)
-    {
-      std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f", walkers.empty() ? "" : " ", w.x(), w.y(), v.x(), v.y());
-      walkers += buf;
-    }
+    if (confident && !given) addWalker(t);
     std::snprintf(buf, sizeof(buf), "%s%.2f %.2f %.2f %.2f %.2f %.4f %d", tracks.empty() ? "" : " ", w.x(), w.y(),
                   v.x(), v.y(), t.last_s - t.first_s, std::isfinite(t.fit_rms_m) ? t.fit_rms_m : -1.0,
                   confident ? 1 : 0);

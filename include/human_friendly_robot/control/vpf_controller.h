@@ -136,6 +136,11 @@ public:
     walker_override_ = std::move(tracks);
     has_walker_override_ = true;
   }
+  /// The walkers overrideWalkers() gave, or nullptr while the tracker's are used.
+  const std::vector<WalkerTrack>* walkerOverride() const
+  {
+    return has_walker_override_ ? &walker_override_ : nullptr;
+  }
 
 private:
   struct Detection
