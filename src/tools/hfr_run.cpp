@@ -18,8 +18,9 @@
 // cause, the velocity terms V_a, V_rephuman, V_roth and V_sum in the robot
 // frame ("x y" each), whether the stuck escape runs (1/0), whether the
 // walker prediction dodges (1/0), the confident walkers it tracks (world
-// frame, "x y vx vy" each; under --walker-truth the walkers it was given), per zone whether its echo arrived where the
-// sonars saw free space (a), lies on a line with its neighbours (p), both (b)
+// frame, "x y vx vy" each; under --walker-truth the walkers it was given),
+// per zone whether its echo arrived where the sonars saw free space (a),
+// lies on a line with its neighbours (p), both (b)
 // or neither (.): the tracker takes the HUMAN echoes not marked p or b (with
 // vpf/prediction/arrived_only only those marked a); and all of
 // the tracker's tracks ("x y vx vy age_s fit_rms_m confident" each; fit_rms_m
@@ -331,19 +332,12 @@ int main(int argc, char** argv)
       else if (from == "future") o.walker_truth.source = Source::FUTURE;
       else return usage("--walker-truth=all|seen|trackable|matched|matched-velocity|matched-state|future");
     }
-    else if (a == "--walker-truth-delay")
+    else if (a == "--walker-truth-delay" || a == "--walker-truth-known")
     {
       const std::string v = value();
       char* end = nullptr;
-      o.walker_truth.delay_s = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0') return usage(("--walker-truth-delay: not a number of seconds: " + v).c_str());
-    }
-    else if (a == "--walker-truth-known")
-    {
-      const std::string v = value();
-      char* end = nullptr;
-      o.walker_truth.known_s = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0') return usage(("--walker-truth-known: not a number of seconds: " + v).c_str());
+      (a == "--walker-truth-delay" ? o.walker_truth.delay_s : o.walker_truth.known_s) = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0') return usage((a + ": not a number of seconds: " + v).c_str());
     }
     else if (a == "--controller") o.controller = value();
     else return usage(("unknown argument " + a).c_str());

@@ -18,10 +18,10 @@
 /// the velocity across the line of sight. The fit is robust, so an echo of
 /// a wall or a neighbour taken for the person barely moves it, and a walk
 /// the ranges do not fit is not believed. chooseCommand() predicts the
-/// robot (its ramps included) and each walker (constant velocity) over a
-/// short horizon and, when the controller's command would come too close,
-/// takes the nearest command that keeps clear (the one that keeps most
-/// clearance when none does).
+/// robot (its ramps included) and each walker (constant velocity, or a
+/// path when one is given) over a short horizon and, when the controller's
+/// command would come too close, takes the nearest command that keeps clear
+/// (the one that keeps most clearance when none does).
 #pragma once
 
 #include "human_friendly_robot/common/geometry.h"
@@ -166,9 +166,10 @@ private:
   /// Smallest distance from the arc of the last of @p history, moved by
   /// @p shift_m, to @p e; +inf when that echo was a point.
   static double arcGap(const std::vector<std::pair<double, Echo>>& history, const Echo& e, const Vec2& shift_m);
-  /// Sum of squared, scaled residuals of a walk through @p p_m (at @p now_s)
-  /// at @p v_m_s against @p history; with @p jtj / @p jtr, the Gauss-Newton
-  /// normal equations of (p, v).
+  /// Cost of a walk through @p p_m (at @p now_s) at @p v_m_s against
+  /// @p history: the scaled residuals' Cauchy loss (fit_trim_sigma; 0: their
+  /// squares) plus the speed prior; with @p jtj / @p jtr, the (reweighted)
+  /// Gauss-Newton normal equations of (p, v).
   double fitCost(const std::vector<std::pair<double, Echo>>& history, double now_s, const Vec2& p_m,
                  const Vec2& v_m_s, Eigen::Matrix4d* jtj, Eigen::Vector4d* jtr) const;
   /// @p e's residual for a body centred at @p q, in standard deviations
