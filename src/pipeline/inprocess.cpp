@@ -43,10 +43,11 @@ public:
     first_s_.resize(humans.size(), INF);
     last_s_.resize(humans.size(), -INF);
     tracks_.clear();
+    person_.clear();
     for (std::size_t i = 0; i < humans.size(); ++i)
     {
       const sim::HumanState& h = humans[i];
-      if (truth_.source == WalkerTruth::Source::SEEN || truth_.source == WalkerTruth::Source::TRACKABLE)
+      if (truth_.seenOnly())
       {
         if (seenNow(sim, seen, h))
         {
@@ -55,10 +56,11 @@ public:
         }
         if (now_s - last_s_[i] > prediction_.coast_s || now_s - first_s_[i] < truth_.delay_s) continue;
       }
+      person_.push_back(i);
       tracks_.push_back(control::WalkerTrack{robot_start.toLocal(h.position_m),
                                              robot_start.rotateToLocal(h.velocity_m_s), -INF, INF});
     }
-    if (truth_.source == WalkerTruth::Source::FUTURE) addPaths(sim, robot_start);
+    if (truth_.withPaths()) addPaths(sim, robot_start);
     return tracks_;
   }
 
@@ -76,7 +78,7 @@ private:
     {
       world.stepHumans(dt, sim.robotPose().position(), robot_radius_m_);
       for (std::size_t i = 0; i < tracks_.size(); ++i)
-        tracks_[i].path_m.push_back(robot_start.toLocal(world.humans()[i].position_m));
+        tracks_[i].path_m.push_back(robot_start.toLocal(world.humans()[person_[i]].position_m));
     }
     for (control::WalkerTrack& t : tracks_)
     {
@@ -103,6 +105,7 @@ private:
   double robot_radius_m_;
   std::vector<double> first_s_, last_s_;  ///< per person: the current sighting's start, the last sighting [s]
   std::vector<control::WalkerTrack> tracks_;
+  std::vector<std::size_t> person_;  ///< per track: its person's index in the simulator's world
 };
 
 }  // namespace

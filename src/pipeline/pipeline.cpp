@@ -30,11 +30,11 @@ std::vector<std::string> WalkerTruth::validate() const
 {
   std::vector<std::string> e;
   if (!(std::isfinite(delay_s) && delay_s >= 0.0)) e.push_back("walker_truth.delay_s must be finite and >= 0 s");
-  if (delay_s > 0.0 && source != Source::SEEN && source != Source::TRACKABLE)
-    e.push_back("walker_truth.delay_s needs source seen or trackable");
+  if (delay_s > 0.0 && !seenOnly())
+    e.push_back("walker_truth.delay_s needs source seen, trackable or future-seen");
   if (!(known_s >= 0.0)) e.push_back("walker_truth.known_s must be >= 0 s");
-  if (known_s != std::numeric_limits<double>::infinity() && source != Source::FUTURE)
-    e.push_back("walker_truth.known_s needs source future");
+  if (known_s != std::numeric_limits<double>::infinity() && !withPaths())
+    e.push_back("walker_truth.known_s needs source future or future-seen");
   return e;
 }
 

@@ -6,7 +6,7 @@
 //   hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack]
 //           [--controller vpf|vpf_no_priority|apf] [--seeds N] [--results FILE]
 //           [--render FILE.avi|DIR] [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]
-//           [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future]]
+//           [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future|future-seen]]
 //           [--walker-truth-delay S] [--walker-truth-known S]
 //
 // --trace (in process) writes one CSV row per sensor frame: the ground truth
@@ -36,7 +36,8 @@
 // with the path they will walk over the prediction's horizon (future; the
 // simulator's for --walker-truth-known S [s], default all of it, then at
 // their last velocity), which tells what the dodge could do with prediction
-// no tracker can give.
+// no tracker can give; future-seen gives those paths only for the people
+// seen gives.
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -225,12 +226,13 @@ int usage(const char* why)
                "%s\nusage: hfr_run --scenario FILE|DIR [--scenario ...] [--mode inprocess|stack] [--seeds N]\n"
                "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
                "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]\n"
-               "               [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future]]\n"
+               "               [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future|future-seen]]\n"
                "               [--walker-truth-delay S] [--walker-truth-known S]\n"
                "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n"
                "estimates (all, those fusion saw as HUMAN, those by arrived echoes off wall lines), or its\n"
                "tracker's tracks near a person (matched), with their velocity or position too from the simulator,\n"
-               "or every person with the path they will walk (future; known for S s, then constant velocity)\n",
+               "or every person with the path they will walk (future; known for S s, then constant velocity),\n"
+               "or only those fusion saw as HUMAN with theirs (future-seen)\n",
                why);
   return 2;
 }
@@ -330,7 +332,8 @@ int main(int argc, char** argv)
       else if (from == "matched-velocity") o.walker_truth.source = Source::MATCHED_VELOCITY;
       else if (from == "matched-state") o.walker_truth.source = Source::MATCHED_STATE;
       else if (from == "future") o.walker_truth.source = Source::FUTURE;
-      else return usage("--walker-truth=all|seen|trackable|matched|matched-velocity|matched-state|future");
+      else if (from == "future-seen") o.walker_truth.source = Source::FUTURE_SEEN;
+      else return usage("--walker-truth=all|seen|trackable|matched|matched-velocity|matched-state|future|future-seen");
     }
     else if (a == "--walker-truth-delay" || a == "--walker-truth-known")
     {

@@ -59,19 +59,30 @@ struct WalkerTruth
     /// (WalkerTrack::path_m; see known_s): what no tracker can give, a
     /// ceiling for the dodge itself.
     FUTURE = 7,
+    /// FUTURE for the people SEEN gives: their paths, but only once the
+    /// sensors could have told anyone about them (docs/benchmark.md,
+    /// "Eighteenth round").
+    FUTURE_SEEN = 8,
   };
   Source source = Source::TRACKER;
-  /// SEEN / TRACKABLE: a person is given only once seen this long without a
+  /// SEEN / TRACKABLE / FUTURE_SEEN: a person is given only once seen this long without a
   /// gap longer than vpf.prediction.coast_s [s], >= 0 (a tracker's
   /// confirmation time: PredictionParams::min_track_age_s).
   double delay_s = 0.0;
-  /// FUTURE: the path is the simulator's for this long ahead (its people
+  /// FUTURE / FUTURE_SEEN: the path is the simulator's for this long ahead (its people
   /// walked on with the robot held still), then at their last velocity [s],
   /// >= 0; 0 is constant velocity, as ALL.
   double known_s = std::numeric_limits<double>::infinity();
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;
+  /// Only the people fusion saw lately (SEEN, TRACKABLE, FUTURE_SEEN).
+  bool seenOnly() const
+  {
+    return source == Source::SEEN || source == Source::TRACKABLE || source == Source::FUTURE_SEEN;
+  }
+  /// With their paths (FUTURE, FUTURE_SEEN).
+  bool withPaths() const { return source == Source::FUTURE || source == Source::FUTURE_SEEN; }
 };
 
 struct PipelineParams

@@ -90,6 +90,16 @@ TEST(InProcess, WalkerTruthGivesPeopleOnlyOnceSeenLongEnough)
                 s, p, [&](const hfr::sim::Simulator&, const hfr::pipeline::Pipeline& pl) { dodges += pl.control().dodging; })),
             all);
   EXPECT_GT(dodges, 0);
+  // Paths only for the people seen: nobody for a day is the controller's
+  // own command; from the first sighting, someone's path.
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE_SEEN, 86400.0};
+  EXPECT_EQ(withoutWallTime(hfr::pipeline::runInProcess(s, p)), off);
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE_SEEN, 0.0};
+  dodges = 0;
+  const std::string future_seen = withoutWallTime(hfr::pipeline::runInProcess(
+      s, p, [&](const hfr::sim::Simulator&, const hfr::pipeline::Pipeline& pl) { dodges += pl.control().dodging; }));
+  EXPECT_NE(future_seen, off);
+  EXPECT_NE(future_seen, run(Source::SEEN, 0.0, dodges));
 }
 
 TEST(InProcess, InvalidWalkerTruthIsRefused)
@@ -107,6 +117,10 @@ TEST(InProcess, InvalidWalkerTruthIsRefused)
   p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE, 0.0, -0.5};
   EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
   p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE, 0.0, 1.0};
+  EXPECT_NO_THROW(hfr::pipeline::Pipeline{p});
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE, 1.0};  // FUTURE gives everyone at once
+  EXPECT_THROW(hfr::pipeline::Pipeline{p}, std::invalid_argument);
+  p.walker_truth = hfr::pipeline::WalkerTruth{Source::FUTURE_SEEN, 1.0, 1.0};
   EXPECT_NO_THROW(hfr::pipeline::Pipeline{p});
 }
 
