@@ -129,16 +129,22 @@ vpf:
     # (docs/benchmark.md, "Sixth round").
     margin_m: 0.25
   prediction:
-    # Opt-in (control::PredictionParams): track the HUMAN echoes in odom and,
-    # when the command would come within 0.35 m of where a walker will be in
-    # the next 3 s, take the nearest command that does not. Off: with
-    # min_clearance_m 0.6, over twelve suites (seeds 2024, 99, 7, 11, 2025,
-    # 31337, 1-6) human contacts 112 (96 runs), 10 obstacle contacts,
-    # 2.24 % within 0.45 m, success 0.990, against 153 (126), 11, 2.59 %,
-    # 0.992 off; but over 20 seeds the crossing scenario passes 6 (20 off),
-    # the paper's 16 (17 off) and head_on_corridor 18 (20 off): dodges that
-    # set the robot a little late for a person's next pass, toward the wall,
-    # and people who stop or turn, which the constant-velocity prediction
-    # does not expect (docs/benchmark.md, "Fifteenth round", "Sixteenth
-    # round").
-    enabled: false
+    # Beyond the paper (control::PredictionParams): track the HUMAN echoes
+    # in odom and, when the command would come within min_clearance_m of
+    # where a walker within dodge_range_m of the robot will be in the next
+    # horizon_s, take the nearest command that does not. People further
+    # away are the VPF's (it goes round people ahead from 2.2 m); the dodge
+    # is for those it cannot foresee, mostly people walking at the robot
+    # from beside and behind. Twelve suites (seeds 2024, 99, 7, 11, 2025,
+    # 31337, 1-6): human contacts 153 (126 runs) -> 118 (92), obstacle
+    # contacts 11 -> 5, time within 0.45 m 2.59 -> 2.13 %, success 0.992 ->
+    # 0.990; 20 seeds: the named scenarios as off (crossing 19 of 20, 20
+    # off). Dodging every walker (dodge_range_m .inf, 0.6 m, 3 s): 112
+    # (96) contacts, but crossing 6 of 20 and the paper's scenario 16: a
+    # young track's wrong walk 2 m away set the robot late for the
+    # person's next pass (docs/benchmark.md, "Sixteenth round",
+    # "Eighteenth round").
+    enabled: true
+    min_clearance_m: 0.5
+    horizon_s: 4.0
+    dodge_range_m: 0.8

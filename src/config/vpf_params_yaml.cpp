@@ -128,6 +128,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("max_fit_rms_m", q.max_fit_rms_m);
   w.get("fit_trim_sigma", q.fit_trim_sigma);
   w.get("min_walker_speed_m_s", q.min_walker_speed_m_s);
+  w.get("dodge_range_m", q.dodge_range_m);
   w.get("horizon_s", q.horizon_s);
   w.get("step_s", q.step_s);
   w.get("min_clearance_m", q.min_clearance_m);

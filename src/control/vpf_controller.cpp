@@ -495,7 +495,9 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
                        (!t.path_m.empty() &&
                         (t.path_m.back() - t.position_m).norm() >= p.min_walker_speed_m_s * p.horizon_s);
     if ((!has_walker_override_ && !walkers_.confident(t)) || !moves) continue;
-    scene.walker_positions.push_back(state.pose.toLocal(t.position_m));
+    const Vec2 local = state.pose.toLocal(t.position_m);
+    if (local.norm() - robot_.radius_m - p.body_radius_m > p.dodge_range_m) continue;
+    scene.walker_positions.push_back(local);
     scene.walker_velocities.push_back(state.pose.rotateToLocal(t.velocity_m_s));
     scene.walker_paths.emplace_back();
     for (const Vec2& q : t.path_m) scene.walker_paths.back().push_back(state.pose.toLocal(q));

@@ -81,6 +81,12 @@ struct PredictionParams
   double body_radius_m = 0.25;
   // Prediction and choice.
   double min_walker_speed_m_s = 0.2;  ///< slower tracks are left to the VPF [m/s], >= 0
+  /// Only walkers whose body is within this of the robot's rim now are
+  /// dodged [m], > 0 (inf: all); those further away are left to the VPF,
+  /// which goes round people ahead from 2.2 m. Dodging people still 2 m
+  /// away on a young track's estimate set the robot wrong for their next
+  /// pass (docs/benchmark.md, "Sixteenth round", "Eighteenth round").
+  double dodge_range_m = std::numeric_limits<double>::infinity();
   double horizon_s = 3.0;          ///< how far ahead [s], > 0
   double step_s = 0.1;             ///< prediction step [s], in (0, horizon_s]
   double min_clearance_m = 0.35;   ///< rim to a walker's body, over the horizon [m], >= 0

@@ -919,6 +919,24 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
   EXPECT_TRUE(on.dodging);
   EXPECT_GE(on.predicted_clearance_m, VpfParams{}.prediction.min_clearance_m);  // of the replacement
   EXPECT_TRUE(on.v_m_s != off.v_m_s || on.omega_rad_s != off.omega_rad_s);
+  // Beyond dodge_range_m of the robot's rim the walker is the VPF's, within
+  // it the dodge's.
+  const double gap_m = walker[0].position_m.norm() - robot().radius_m - VpfParams{}.prediction.body_radius_m;
+  auto within = [&](double range_m) {
+    VpfParams params;
+    params.prediction.enabled = true;
+    params.prediction.dodge_range_m = range_m;
+    VpfController c(params, robot());
+    c.overrideWalkers(walker);
+    return c.step(at(0.0, 0.0, 0.0, 0.0, 0.5, 0.0), goal, eightZones(0.0), 0.0);
+  };
+  const VpfOutput beyond = within(gap_m - 0.05), inside = within(gap_m + 0.05);
+  EXPECT_FALSE(beyond.dodging);
+  EXPECT_EQ(beyond.v_m_s, off.v_m_s);
+  EXPECT_EQ(beyond.omega_rad_s, off.omega_rad_s);
+  EXPECT_TRUE(inside.dodging);
+  EXPECT_EQ(inside.v_m_s, on.v_m_s);
+  EXPECT_EQ(inside.omega_rad_s, on.omega_rad_s);
 }
 
 TEST(VpfController, PredictionParamsAreValidated)
@@ -928,4 +946,12 @@ TEST(VpfController, PredictionParamsAreValidated)
   const std::vector<std::string> e = params.validate();
   ASSERT_FALSE(e.empty());
   EXPECT_EQ(e[0].rfind("prediction.horizon_s", 0), 0u) << e[0];
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
+  {
+    VpfParams q;
+    q.prediction.dodge_range_m = bad;
+    const std::vector<std::string> eq = q.validate();
+    ASSERT_EQ(eq.size(), 1u) << bad;
+    EXPECT_EQ(eq[0].rfind("prediction.dodge_range_m", 0), 0u) << eq[0];
+  }
 }

@@ -34,7 +34,7 @@ vpf:
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3}
   prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7,
-               arrived_only: true, fit_min_s: 0.7, max_fit_rms_m: 0.05, fit_trim_sigma: 3.5}
+               arrived_only: true, fit_min_s: 0.7, max_fit_rms_m: 0.05, fit_trim_sigma: 3.5, dodge_range_m: 0.9}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -69,6 +69,7 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.prediction.fit_min_s, 0.7, EQ_TOL);
   EXPECT_NEAR(p.prediction.max_fit_rms_m, 0.05, EQ_TOL);
   EXPECT_NEAR(p.prediction.fit_trim_sigma, 3.5, EQ_TOL);
+  EXPECT_NEAR(p.prediction.dodge_range_m, 0.9, EQ_TOL);
   EXPECT_NEAR(p.prediction.range_sigma_m, 0.03, EQ_TOL);  // default kept
   EXPECT_NEAR(p.prediction.gate_m, 0.6, EQ_TOL);  // default kept
 }

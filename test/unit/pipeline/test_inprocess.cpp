@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <regex>
 
 namespace {
@@ -65,6 +66,7 @@ TEST(InProcess, WalkerTruthGivesPeopleOnlyOnceSeenLongEnough)
   p.vpf.prediction.enabled = false;
   const std::string off = withoutWallTime(hfr::pipeline::runInProcess(s, p));
   p.vpf.prediction.enabled = true;
+  p.vpf.prediction.dodge_range_m = std::numeric_limits<double>::infinity();  // every walker given
   using Source = hfr::pipeline::WalkerTruth::Source;
   auto run = [&](Source source, double delay_s, int& dodges) {
     p.walker_truth = hfr::pipeline::WalkerTruth{source, delay_s};
