@@ -63,8 +63,9 @@ struct VpfParams
   PredictionParams prediction;  ///< walkers' paths predicted, commands kept clear of them (beyond the paper)
   /// The paper's human priority. false is the benchmark baseline "VPF without
   /// human priority": every zone decided HUMAN is treated as OBJECT, so there
-  /// is no human zone A0, no human terms (all repulsion uses the obstacle gain)
-  /// and no human-specific governor cap or attraction shaping.
+  /// is no human zone A0, no human terms (all repulsion uses the obstacle gain),
+  /// no human-specific governor cap or attraction shaping and no walker
+  /// prediction (it follows HUMAN echoes).
   bool human_priority = true;
   /// A zone HUMAN only through fusion's still-person memory
   /// (ZoneReport::still_person) is an OBJECT this much nearer than its echo

@@ -937,6 +937,16 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
   EXPECT_TRUE(inside.dodging);
   EXPECT_EQ(inside.v_m_s, on.v_m_s);
   EXPECT_EQ(inside.omega_rad_s, on.omega_rad_s);
+  // The baseline without human priority has no walker prediction either.
+  VpfParams baseline;
+  baseline.prediction.enabled = true;
+  baseline.human_priority = false;
+  VpfController c(baseline, robot());
+  c.overrideWalkers(walker);
+  const VpfOutput b = c.step(at(0.0, 0.0, 0.0, 0.0, 0.5, 0.0), goal, eightZones(0.0), 0.0);
+  EXPECT_FALSE(b.dodging);
+  EXPECT_EQ(b.v_m_s, off.v_m_s);
+  EXPECT_EQ(b.omega_rad_s, off.omega_rad_s);
 }
 
 TEST(VpfController, PredictionParamsAreValidated)
