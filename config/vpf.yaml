@@ -139,7 +139,7 @@ vpf:
     # 31337, 1-6): human contacts 153 (126 runs) -> 118 (92), obstacle
     # contacts 11 -> 5, time within 0.45 m 2.59 -> 2.13 %, success 0.992 ->
     # 0.990; 20 seeds: the named scenarios as off (crossing 19 of 20, 20
-    # off). Dodging every walker (dodge_range_m .inf, 0.6 m, 3 s): 112
+    # off). Dodging every walker (dodge_range_m 100, 0.6 m, 3 s): 112
     # (96) contacts, but crossing 6 of 20 and the paper's scenario 16: a
     # young track's wrong walk 2 m away set the robot late for the
     # person's next pass (docs/benchmark.md, "Sixteenth round",

@@ -45,7 +45,7 @@ std::vector<std::string> PredictionParams::validate() const
   if (!(std::isfinite(body_radius_m) && body_radius_m >= 0.0)) e.push_back("body_radius_m must be >= 0 m");
   if (!(std::isfinite(min_walker_speed_m_s) && min_walker_speed_m_s >= 0.0))
     e.push_back("min_walker_speed_m_s must be >= 0 m/s");
-  if (!(dodge_range_m > 0.0)) e.push_back("dodge_range_m must be > 0 m (.inf: every walker)");
+  if (!(dodge_range_m > 0.0)) e.push_back("dodge_range_m must be > 0 m");
   if (!positiveFinite(horizon_s) || horizon_s > 10.0) e.push_back("horizon_s must be in (0, 10] s");
   if (!positiveFinite(step_s) || !(step_s <= horizon_s)) e.push_back("step_s must be in (0, horizon_s]");
   if (!(std::isfinite(min_clearance_m) && min_clearance_m >= 0.0)) e.push_back("min_clearance_m must be >= 0 m");

@@ -82,8 +82,9 @@ struct PredictionParams
   // Prediction and choice.
   double min_walker_speed_m_s = 0.2;  ///< slower tracks are left to the VPF [m/s], >= 0
   /// Only walkers whose body is within this of the robot's rim now are
-  /// dodged [m], > 0 (inf: all); those further away are left to the VPF,
-  /// which goes round people ahead from 2.2 m. Dodging people still 2 m
+  /// dodged [m], > 0 (the default inf: all; in YAML, which takes finite
+  /// values only, anything beyond the sonars' 3 m); those further away are
+  /// left to the VPF, which goes round people ahead from 2.2 m. Dodging people still 2 m
   /// away on a young track's estimate set the robot wrong for their next
   /// pass (docs/benchmark.md, "Sixteenth round", "Eighteenth round").
   double dodge_range_m = std::numeric_limits<double>::infinity();
