@@ -100,6 +100,7 @@ bool WalkerTracker::makeEcho(const Pose2& pose, const ZoneReport& z, Echo& e) co
     e.axis = Vec2(std::cos(e.yaw_rad), std::sin(e.yaw_rad));
     e.cone_half_rad = 0.5 * so.fov_rad;
     e.cos_cone_half = std::cos(e.cone_half_rad);
+    e.sin_cone_half = std::sin(e.cone_half_rad);
     // The body's centre may lie beyond the cone's edge by its own angular radius.
     e.half_rad = 0.5 * so.fov_rad + std::asin(std::min(1.0, params_.body_radius_m / e.radius_m));
     return true;
@@ -222,9 +223,19 @@ double WalkerTracker::modelRange(const Echo& e, const Vec2& q, Vec2* grad) const
   const double along = d.dot(e.axis), cross = e.axis.x() * d.y() - e.axis.y() * d.x();
   if (along < e.cos_cone_half * dist)  // beyond the cone's edge (the angle only then)
   {
-    const double delta = std::min(std::atan2(std::fabs(cross), along) - e.cone_half_rad, 1.5);
+    // delta, the angle beyond the edge (at most MAX_DELTA_RAD), by its
+    // cosine and sine from the angle off the axis and the cone's half width:
+    // no trigonometric call, the fit's largest cost.
+    constexpr double MAX_DELTA_RAD = 1.5;
+    const double ca = along / dist, sa = std::fabs(cross) / dist;
+    double cs = ca * e.cos_cone_half + sa * e.sin_cone_half, sn = sa * e.cos_cone_half - ca * e.sin_cone_half;
+    if (cs < std::cos(MAX_DELTA_RAD))
+    {
+      cs = std::cos(MAX_DELTA_RAD);
+      sn = std::sin(MAX_DELTA_RAD);
+    }
     ddelta_dq = (cross > 0.0 ? 1.0 : -1.0) * Vec2(-d.y(), d.x()) / (dist * dist);
-    const double sn = std::sin(delta), cs = std::cos(delta), side = dist * sn;
+    const double side = dist * sn;
     if (side < r)
     {
       const double root = std::max(std::sqrt(r * r - side * side), 1e-3);
@@ -362,8 +373,12 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
   // be the mirror image, until the person crosses into another cone.
   constexpr double RESTART_S = 0.25;
   const double previous_s = history[history.size() - 2].first;
+  // Counted from the track's birth, so that tracks restart in different
+  // frames: a frame with every track's four fits was the controller's
+  // worst-case step.
+  const double since_s = now_s - track.first_s, previous_since_s = previous_s - track.first_s;
   const bool restart = !(track.fit_rms_m <= params_.max_fit_rms_m) ||
-                       std::floor(now_s / RESTART_S) != std::floor(previous_s / RESTART_S);
+                       std::floor(since_s / RESTART_S) != std::floor(previous_since_s / RESTART_S);
   const int n_starts = restart ? 4 : 1;
   for (int k = 0; k < n_starts; ++k)
   {
@@ -406,6 +421,9 @@ PredictedClearance predictClearance(const PredictionParams& params, const LimitP
 {
   PredictedClearance c{INF, INF};
   if (scene.walker_positions.empty() && scene.statics.empty()) return c;
+  // Squared distances in the loop, one root at the end: the candidates'
+  // hypot calls were most of the dodge's time.
+  double walker2 = INF, static2 = INF;
   double x = 0.0, y = 0.0, yaw = 0.0, v = v0_m_s, omega = omega0_rad_s;
   const double dt = params.step_s;
   const int steps = static_cast<int>(std::ceil(params.horizon_s / dt - 1e-9));
@@ -422,12 +440,12 @@ PredictedClearance predictClearance(const PredictionParams& params, const LimitP
       const std::vector<Vec2>* path = i < scene.walker_paths.size() ? &scene.walker_paths[i] : nullptr;
       const Vec2 w = path && !path->empty() ? (*path)[std::min<std::size_t>(k, path->size()) - 1]
                                             : Vec2(scene.walker_positions[i] + t * scene.walker_velocities[i]);
-      c.walkers_m = std::min(c.walkers_m, std::hypot(w.x() - x, w.y() - y) - params.body_radius_m);
+      walker2 = std::min(walker2, (w.x() - x) * (w.x() - x) + (w.y() - y) * (w.y() - y));
     }
-    for (const Vec2& s : scene.statics) c.statics_m = std::min(c.statics_m, std::hypot(s.x() - x, s.y() - y));
+    for (const Vec2& s : scene.statics) static2 = std::min(static2, (s.x() - x) * (s.x() - x) + (s.y() - y) * (s.y() - y));
   }
-  c.walkers_m -= robot_radius_m;
-  c.statics_m -= robot_radius_m;
+  c.walkers_m = std::sqrt(walker2) - params.body_radius_m - robot_radius_m;
+  c.statics_m = std::sqrt(static2) - robot_radius_m;
   return c;
 }
 

@@ -161,6 +161,7 @@ private:
     double half_rad = 0.0;
     double cone_half_rad = 0.0;  ///< the sonar's own half width [rad]
     double cos_cone_half = 1.0;  ///< its cosine: inside the cone without an angle
+    double sin_cone_half = 0.0;  ///< its sine
     Vec2 axis = Vec2::UnitX();   ///< the sonar's axis in odom (unit)
     int count = 1;       ///< echoes merged into point_m
   };
