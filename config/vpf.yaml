@@ -136,10 +136,12 @@ vpf:
     # away are the VPF's (it goes round people ahead from 2.2 m); the dodge
     # is for those it cannot foresee, mostly people walking at the robot
     # from beside and behind. Twelve suites (seeds 2024, 99, 7, 11, 2025,
-    # 31337, 1-6): human contacts 153 (126 runs) -> 118 (92), obstacle
-    # contacts 11 -> 5, time within 0.45 m 2.59 -> 2.13 %, success 0.992 ->
-    # 0.990; 20 seeds: the named scenarios as off (crossing 19 of 20, 20
-    # off). Dodging every walker (dodge_range_m 100, 0.6 m, 3 s): 112
+    # 31337, 1-6): human contacts 153 (126 runs) -> 112 (85), obstacle
+    # contacts 11 -> 3, time within 0.45 m 2.59 -> 2.12 %, success 0.992 ->
+    # 0.990; 20 seeds: every named scenario at least as often as off (the
+    # paper's 18 of 20, 17 off). The fits cost latency: full-stack p99
+    # 0.8-0.9 ms on the paper's scenario (0.4-0.6 ms off; target 1 ms).
+    # Dodging every walker (dodge_range_m 100, 0.6 m, 3 s): 112
     # (96) contacts, but crossing 6 of 20 and the paper's scenario 16: a
     # young track's wrong walk 2 m away set the robot late for the
     # person's next pass (docs/benchmark.md, "Sixteenth round",
