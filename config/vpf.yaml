@@ -140,7 +140,7 @@ vpf:
     # contacts 11 -> 3, time within 0.45 m 2.59 -> 2.12 %, success 0.992 ->
     # 0.990; 20 seeds: every named scenario at least as often as off (the
     # paper's 18 of 20, 17 off). The fits cost latency: full-stack p99
-    # 0.8-0.9 ms on the paper's scenario (0.4-0.6 ms off; target 1 ms).
+    # 0.65-0.90 ms on the paper's scenario (0.4-0.6 ms off; target 1 ms).
     # Dodging every walker (dodge_range_m 100, 0.6 m, 3 s): 112
     # (96) contacts, but crossing 6 of 20 and the paper's scenario 16: a
     # young track's wrong walk 2 m away set the robot late for the
