@@ -372,7 +372,7 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   for (const ZoneReport& z : perception.zones) perception_ok = perception_ok && zoneValuesValid(z);
   if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
   // Also under an override: hfr_run's --walker-truth=matched* corrects the tracker's own tracks.
-  if (params_.prediction.enabled && params_.human_priority) walkers_.update(state.pose, perception, now_s);
+  if (predicting()) walkers_.update(state.pose, perception, now_s);
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
   const Perception& p = params_.still_person_margin_m >= 0.0 ? stillPeopleAsObstacles(perception) : perception;
@@ -645,7 +645,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
   const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;
   out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
-  if (params_.prediction.enabled && params_.human_priority) dodgeWalkers(state, perception, out, v, omega);
+  if (predicting()) dodgeWalkers(state, perception, out, v, omega);
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.

@@ -435,14 +435,15 @@ PredictedClearance predictClearance(const PredictionParams& params, const LimitP
     x += v * std::cos(yaw) * dt;
     y += v * std::sin(yaw) * dt;
     const double t = k * dt;
+    const Vec2 robot(x, y);
     for (std::size_t i = 0; i < scene.walker_positions.size(); ++i)
     {
       const std::vector<Vec2>* path = i < scene.walker_paths.size() ? &scene.walker_paths[i] : nullptr;
       const Vec2 w = path && !path->empty() ? (*path)[std::min<std::size_t>(k, path->size()) - 1]
                                             : Vec2(scene.walker_positions[i] + t * scene.walker_velocities[i]);
-      walker2 = std::min(walker2, (w.x() - x) * (w.x() - x) + (w.y() - y) * (w.y() - y));
+      walker2 = std::min(walker2, (w - robot).squaredNorm());
     }
-    for (const Vec2& s : scene.statics) static2 = std::min(static2, (s.x() - x) * (s.x() - x) + (s.y() - y) * (s.y() - y));
+    for (const Vec2& s : scene.statics) static2 = std::min(static2, (s - robot).squaredNorm());
   }
   c.walkers_m = std::sqrt(walker2) - params.body_radius_m - robot_radius_m;
   c.statics_m = std::sqrt(static2) - robot_radius_m;

@@ -194,6 +194,9 @@ private:
   /// Replaces the target command (@p v, @p omega) by one clear of the
   /// predicted walkers (PredictionParams), within out.speed_cap.
   void dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v, double& omega);
+  /// The walker prediction runs: enabled, and for the human-priority VPF
+  /// only (it follows HUMAN echoes, which the baseline does not have).
+  bool predicting() const { return params_.prediction.enabled && params_.human_priority; }
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

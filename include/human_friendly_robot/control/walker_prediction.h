@@ -84,9 +84,10 @@ struct PredictionParams
   /// Only walkers whose body is within this of the robot's rim now are
   /// dodged [m], > 0 (the default inf: all; in YAML, which takes finite
   /// values only, anything beyond the sonars' 3 m); those further away are
-  /// left to the VPF, which goes round people ahead from 2.2 m. Dodging people still 2 m
-  /// away on a young track's estimate set the robot wrong for their next
-  /// pass (docs/benchmark.md, "Sixteenth round", "Eighteenth round").
+  /// left to the VPF, which goes round people ahead from 2.2 m. Dodging
+  /// people still 2 m away on a young track's estimate set the robot wrong
+  /// for their next pass (docs/benchmark.md, "Sixteenth round",
+  /// "Eighteenth round").
   double dodge_range_m = std::numeric_limits<double>::infinity();
   double horizon_s = 3.0;          ///< how far ahead [s], > 0
   double step_s = 0.1;             ///< prediction step [s], in (0, horizon_s]

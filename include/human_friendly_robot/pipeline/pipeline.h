@@ -65,13 +65,13 @@ struct WalkerTruth
     FUTURE_SEEN = 8,
   };
   Source source = Source::TRACKER;
-  /// SEEN / TRACKABLE / FUTURE_SEEN: a person is given only once seen this long without a
-  /// gap longer than vpf.prediction.coast_s [s], >= 0 (a tracker's
-  /// confirmation time: PredictionParams::min_track_age_s).
+  /// SEEN / TRACKABLE / FUTURE_SEEN: a person is given only once seen this
+  /// long without a gap longer than vpf.prediction.coast_s [s], >= 0 (a
+  /// tracker's confirmation time: PredictionParams::min_track_age_s).
   double delay_s = 0.0;
-  /// FUTURE / FUTURE_SEEN: the path is the simulator's for this long ahead (its people
-  /// walked on with the robot held still), then at their last velocity [s],
-  /// >= 0; 0 is constant velocity, as ALL.
+  /// FUTURE / FUTURE_SEEN: the path is the simulator's for this long ahead
+  /// (its people walked on with the robot held still), then at their last
+  /// velocity [s], >= 0; 0 is constant velocity, as ALL.
   double known_s = std::numeric_limits<double>::infinity();
 
   /// Every problem with the values; empty when valid.
