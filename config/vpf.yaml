@@ -139,8 +139,11 @@ vpf:
     # 31337, 1-6): human contacts 153 (126 runs) -> 112 (85), obstacle
     # contacts 11 -> 3, time within 0.45 m 2.59 -> 2.12 %, success 0.992 ->
     # 0.990; 20 seeds: every named scenario at least as often as off (the
-    # paper's 18 of 20, 17 off). The fits cost latency: full-stack p99
-    # 0.65-0.90 ms on the paper's scenario (0.4-0.6 ms off; target 1 ms).
+    # paper's 18 of 20, 17 off). The tracker's fits run after the command
+    # is sent (control::VpfController::track()): full-stack p99 0.22-0.48
+    # ms over the eleven scenarios and 0.35-0.44 ms in crowds of five, where
+    # with the fits before the command it was 0.28-0.68 and 0.45-0.79 ms
+    # (target 1 ms; docs/benchmark.md, "Nineteenth round").
     # Dodging every walker (dodge_range_m 100, 0.6 m, 3 s): 112
     # (96) contacts, but crossing 6 of 20 and the paper's scenario 16: a
     # young track's wrong walk 2 m away set the robot late for the

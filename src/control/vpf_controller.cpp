@@ -116,6 +116,14 @@ void VpfController::reset()
   turn_side_ = 0;
   escape_until_s_ = -INF;
   walkers_.reset();
+  tracking_pending_ = false;
+}
+
+void VpfController::track()
+{
+  if (!tracking_pending_) return;
+  tracking_pending_ = false;
+  walkers_.update(tracking_pose_, tracking_perception_, tracking_s_);
 }
 
 VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason, double now_s)
@@ -325,6 +333,7 @@ void VpfController::limitCommand(const RobotState& state, double now_s, double& 
 VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>& goal_odom,
                               const Perception& perception, double now_s)
 {
+  track();  // the last step's echoes, if the caller did not give them yet
   VpfOutput out;
   if (!std::isfinite(now_s)) return stop(out, NavStatus::STOPPED, StopReason::INVALID_STATE, now_s);
   if (has_prev_ && now_s < prev_time_s_)
@@ -372,7 +381,13 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   for (const ZoneReport& z : perception.zones) perception_ok = perception_ok && zoneValuesValid(z);
   if (!perception_ok) return stop(out, NavStatus::STOPPED, StopReason::UNTRUSTED_PERCEPTION, now_s);
   // Also under an override: hfr_run's --walker-truth=matched* corrects the tracker's own tracks.
-  if (predicting()) walkers_.update(state.pose, perception, now_s);
+  if (predicting())
+  {
+    tracking_perception_ = perception;  // copied into the capacity it has
+    tracking_pose_ = state.pose;
+    tracking_s_ = now_s;
+    tracking_pending_ = true;
+  }
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
   const Perception& p = params_.still_person_margin_m >= 0.0 ? stillPeopleAsObstacles(perception) : perception;
@@ -479,10 +494,13 @@ const Perception& VpfController::mirrored(const Perception& perception)
   return mirrored_;
 }
 
-void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v,
-                                 double& omega)
+void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, double now_s,
+                                 VpfOutput& out, double& v, double& omega)
 {
   const PredictionParams& p = params_.prediction;
+  // The tracker's tracks are of the frames before this one (track()); the
+  // simulator's truth is given for this one.
+  const double since_s = has_walker_override_ ? 0.0 : std::max(0.0, now_s - walkers_.stampS());
   PredictionScene& scene = walker_scene_;
   scene.walker_positions.clear();
   scene.walker_velocities.clear();
@@ -494,8 +512,9 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
     const bool moves = t.velocity_m_s.norm() >= p.min_walker_speed_m_s ||
                        (!t.path_m.empty() &&
                         (t.path_m.back() - t.position_m).norm() >= p.min_walker_speed_m_s * p.horizon_s);
-    if ((!has_walker_override_ && !walkers_.confident(t)) || !moves) continue;
-    const Vec2 local = state.pose.toLocal(t.position_m);
+    // A track unseen beyond coast_s is one the tracker drops on this frame.
+    if ((!has_walker_override_ && (!walkers_.confident(t) || now_s - t.last_s > p.coast_s)) || !moves) continue;
+    const Vec2 local = state.pose.toLocal(t.position_m + since_s * t.velocity_m_s);
     if (local.norm() - robot_.radius_m - p.body_radius_m > p.dodge_range_m) continue;
     scene.walker_positions.push_back(local);
     scene.walker_velocities.push_back(state.pose.rotateToLocal(t.velocity_m_s));
@@ -645,7 +664,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
   const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;
   out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
-  if (predicting()) dodgeWalkers(state, perception, out, v, omega);
+  if (predicting()) dodgeWalkers(state, perception, now_s, out, v, omega);
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.

@@ -169,6 +169,9 @@ void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
     outgoing = makeMessages(out, goal_problem_, markers);
   }
   send(outgoing);
+  // The walker tracker's fits after the command, off the frame -> command path.
+  std::lock_guard<std::mutex> lock(mutex_);
+  controller_->track();
 }
 
 void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)

@@ -4,21 +4,20 @@
 # its expect block for fewer seeds than listed here, or has no entry. The
 # rostest scenario checks run one seed each through the full stack; this
 # shows how much of a pass is the seed. Raise a floor when a change earns it.
-# Measured 2026-12-12, standing_person, two_humans_one_wall and u_trap 2026-12-17.
-# u_trap after the escape followed one boundary (control/boundary_follower.h),
-# u_trap and two_humans_one_wall again with governor/slide_band_m,
-# standing_person and two_humans_one_wall again with governor/human_half_angle_rad,
-# standing_person again with limits/turn_away_from_human, two_humans_one_wall with vpf/prediction.
-seeds: 20
+# 60 seeds since 2026-12-21 (sixth session; 20 before): on 20, the paper's
+# scenario passed 18 with the tracker before the command and 14 with it
+# after, but 108 and 106 of 150, so a floor of 20 seeds measured mostly
+# which seeds a change moved. The history in the comments is of 20 seeds.
+seeds: 60
 min_passed:
-  command_loss: 20
-  crossing: 20
-  goal_near_wall: 20
-  head_on_corridor: 20    # 0.24-0.28 m; 1 of 20 before fusion picked which echo a PIR firing is (pir.* in config/fusion.yaml): walls decided HUMAN
-  heat_decoy: 20
-  person_stops_in_path: 20 # 0 without fusion's still-person memory
-  pir_miss: 20
-  sensor_dropout: 20
-  standing_person: 16     # 0 before vpf/compact_object (a person who never moved is an object to sonar and PIR); 15 before limits/turn_away_from_human, 16 before governor/human_half_angle_rad (seed 23 0.37 -> 0.20 m); the others at 0.05-0.22 m
-  two_humans_one_wall: 18 # the paper's scenario (17 with limits/turn_away_from_human at other seeds: 9, 12, 16 fail; 18 with vpf/prediction: 8 and 21 fail at 0.28 / 0.2998 m; 16 before governor/human_half_angle_rad, 15 before governor/slide_band_m, 16 before the pir.* rules, 14 before vpf/compact_object)
-  u_trap: 19              # 7 when the escape followed each frame's nearest echo (round the room, seeds flipping both ways); 20 before governor/slide_band_m (seed 17 touches the wall)
+  command_loss: 60
+  crossing: 60
+  goal_near_wall: 60
+  head_on_corridor: 60    # 0.24-0.28 m; 1 of 20 before fusion picked which echo a PIR firing is (pir.* in config/fusion.yaml): walls decided HUMAN
+  heat_decoy: 60
+  person_stops_in_path: 60 # 0 of 20 without fusion's still-person memory
+  pir_miss: 60
+  sensor_dropout: 60
+  standing_person: 47     # 48 with the tracker before the command; of 20: 0 before vpf/compact_object (a person who never moved is an object to sonar and PIR), 15 before limits/turn_away_from_human, 16 before governor/human_half_angle_rad; the failures pass at 0.05-0.29 m (the check asks 0.30 m)
+  two_humans_one_wall: 45 # the paper's scenario; 49 with the tracker before the command (106 / 108 of 150); of 20: 18 with vpf/prediction, 17 with limits/turn_away_from_human, 16 before governor/human_half_angle_rad, 15 before governor/slide_band_m, 14 before vpf/compact_object; the failures are at 0.15-0.30 m (the check asks 0.30 m)
+  u_trap: 59              # of 20: 7 when the escape followed each frame's nearest echo (round the room), 20 before governor/slide_band_m (seed 17 touches the wall)

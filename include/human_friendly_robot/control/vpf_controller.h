@@ -114,8 +114,17 @@ public:
   ///                    measured velocity over nominal_period_s)
   /// @return command and diagnostics. STOPPED, GOAL_REACHED and IDLE command
   ///         zero at once (not ramped: the driver brakes at its own limit).
+  /// The walker prediction dodges with the tracks of the frames before
+  /// this one, moved on to @p now_s: this frame's echoes go to the tracker
+  /// in track(), after the command is sent.
   VpfOutput step(const RobotState& state, const std::optional<Vec2>& goal_odom, const Perception& perception,
                  double now_s);
+
+  /// Gives the last step's echoes to the walker tracker (PredictionParams),
+  /// if that step left them; the next step() does it otherwise. Call it
+  /// after sending the step's command: the tracker's fits, the largest part
+  /// of a step, then lie between frames, not between a frame and its command.
+  void track();
 
   /// Forgets every history (ramp, goal, rotation sides, stuck state).
   void reset();
@@ -193,7 +202,8 @@ private:
   void slideAlongObstacles(const Perception& perception, Vec2& v_sum) const;
   /// Replaces the target command (@p v, @p omega) by one clear of the
   /// predicted walkers (PredictionParams), within out.speed_cap.
-  void dodgeWalkers(const RobotState& state, const Perception& perception, VpfOutput& out, double& v, double& omega);
+  void dodgeWalkers(const RobotState& state, const Perception& perception, double now_s, VpfOutput& out, double& v,
+                    double& omega);
   /// The walker prediction runs: enabled, and for the human-priority VPF
   /// only (it follows HUMAN echoes, which the baseline does not have).
   bool predicting() const { return params_.prediction.enabled && params_.human_priority; }
@@ -228,6 +238,11 @@ private:
   double escape_leave_d_goal_m_ = 0.0;
   BoundaryFollower follower_;
   WalkerTracker walkers_;          ///< PredictionParams::enabled only
+  /// The last step's inputs for track(), while tracking_pending_.
+  Perception tracking_perception_;
+  Pose2 tracking_pose_;
+  double tracking_s_ = 0.0;
+  bool tracking_pending_ = false;
   PredictionScene walker_scene_;               ///< this step's walkers and echoes in base_link (scratch)
   std::vector<WalkerTrack> walker_override_;   ///< overrideWalkers()
   bool has_walker_override_ = false;

@@ -140,6 +140,8 @@ public:
   void update(const Pose2& pose, const Perception& perception, double now_s);
 
   const std::vector<WalkerTrack>& tracks() const { return tracks_; }
+  /// Time of the last update() [s]: the tracks are where they were then.
+  double stampS() const { return last_s_; }
 
   /// A track old enough for its velocity to be believed and, with the fit,
   /// fitted well enough.

@@ -949,6 +949,39 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
   EXPECT_EQ(b.omega_rad_s, off.omega_rad_s);
 }
 
+TEST(VpfController, TheWalkerTrackerTakesAFramesEchoesAfterItsCommand)
+{
+  // step() leaves the frame's HUMAN echoes to track(), so that the tracker's
+  // fits are not between a sensor frame and its command; a step whose
+  // caller did not call track() runs the last one first.
+  VpfParams params;
+  params.prediction.enabled = true;
+  VpfController c(params, robot());
+  const Vec2 goal(6.0, 0.0);
+  auto frame = [&](double t_s) {
+    hfr::Perception p = eightZones(t_s);
+    put(p, hfr::ZoneClass::HUMAN, 1.5, 0.0);
+    return c.step(at(0.0, 0.0, 0.0, t_s), goal, p, t_s);
+  };
+  EXPECT_EQ(frame(0.0).status, NavStatus::MOVING);
+  EXPECT_TRUE(c.walkers().tracks().empty());
+  c.track();
+  ASSERT_EQ(c.walkers().tracks().size(), 1u);
+  EXPECT_EQ(c.walkers().stampS(), 0.0);
+  frame(0.05);
+  EXPECT_EQ(c.walkers().stampS(), 0.0);
+  frame(0.1);  // without track() after 0.05: this step ran it
+  EXPECT_EQ(c.walkers().stampS(), 0.05);
+  c.track();
+  EXPECT_EQ(c.walkers().stampS(), 0.1);
+  ASSERT_EQ(c.walkers().tracks().size(), 1u);
+  // reset() forgets a frame left for track() too.
+  frame(0.15);
+  c.reset();
+  c.track();
+  EXPECT_TRUE(c.walkers().tracks().empty());
+}
+
 TEST(VpfController, PredictionParamsAreValidated)
 {
   VpfParams params;
