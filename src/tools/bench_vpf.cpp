@@ -1,15 +1,27 @@
-// Times one VpfController::step (median and p99 in ns) over a mix of
-// perception frames: free space, an obstacle in A1, a human in A0, unknown zones.
-// With --walkers N, vpf/prediction is on and N people walk round the robot
-// across its sonars' cones (the tracker's fit over 3 s of echoes each frame).
-// Usage: bench_vpf [iterations] [--walkers N]   (default 200000, 0)
+// Times one VpfController::step (the frame -> command part, median and p99
+// in ns) and the walker tracker's update that follows the command
+// (VpfController::track(): the nodelet runs it after sending).
+//   bench_vpf [iterations] [--walkers N]   (default 200000, 0): library
+//     defaults over a mix of perception frames: free space, an obstacle in
+//     A1, a human in A0, unknown zones. With --walkers N, vpf/prediction is
+//     on and N people walk round the robot across its sonars' cones (the
+//     tracker's fit over 3 s of echoes each frame).
+//   bench_vpf --replay [CONFIG_DIR] [SCENARIO] [samples]   (defaults config,
+//     scenarios/two_humans_one_wall.yaml, 20000; from the repository root):
+//     the controller as CONFIG_DIR/vpf.yaml configures it, on the inputs it
+//     had in an in-process run of SCENARIO, replayed in order from a fresh
+//     controller each pass (the replay's commands are checked against the run's).
 #include "human_friendly_robot/control/vpf_controller.h"
+#include "human_friendly_robot/pipeline/inprocess.h"
+#include "human_friendly_robot/sim/scenario.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -76,10 +88,114 @@ void addWalkers(hfr::Perception& p, const std::vector<hfr::SonarConfig>& sonars,
   }
 }
 
+/// Median, p99 and max of @p ns [ns], sorted in place.
+struct Stats
+{
+  long long median = 0, p99 = 0, max = 0;
+};
+
+Stats summarise(std::vector<long long>& ns)
+{
+  Stats s;
+  if (ns.empty()) return s;
+  std::sort(ns.begin(), ns.end());
+  s.median = ns[ns.size() / 2];
+  s.p99 = ns[static_cast<size_t>(static_cast<double>(ns.size() - 1) * 0.99)];
+  s.max = ns.back();
+  return s;
+}
+
+using Clock = std::chrono::steady_clock;
+
+long long elapsedNs(Clock::time_point start, Clock::time_point stop)
+{
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+}
+
+void print(const char* what, const Stats& step, const Stats& track)
+{
+  std::printf("%s\n  step (frame -> command): median %lld ns, p99 %lld ns, max %lld ns\n"
+              "  track (after the command): median %lld ns, p99 %lld ns, max %lld ns\n",
+              what, step.median, step.p99, step.max, track.median, track.p99, track.max);
+  std::printf("target: step median <= 2000 ns -> %s\n", step.median <= 2000 ? "met" : "NOT met");
+}
+
+/// One input of the controller: what the pipeline gave it for one frame, and the command it gave back.
+struct Input
+{
+  hfr::control::RobotState state;
+  std::optional<hfr::Vec2> goal;
+  hfr::Perception perception;
+  double v_m_s = 0.0, omega_rad_s = 0.0;
+};
+
+int replay(const std::string& config_dir, const std::string& scenario_file, long samples)
+{
+  const hfr::pipeline::PipelineParams params = hfr::pipeline::loadPipelineParams(config_dir);
+  const hfr::sim::Scenario scenario = hfr::sim::loadScenario(scenario_file, params.robot.radius_m);
+  std::vector<Input> inputs;
+  hfr::pipeline::runInProcess(scenario, params, [&](const hfr::sim::Simulator&, const hfr::pipeline::Pipeline& p) {
+    const hfr::Perception& seen = p.fusion().perception;
+    // A frame the bridge dropped was not stepped.
+    if (!inputs.empty() && seen.stamp_s == inputs.back().perception.stamp_s) return;
+    inputs.push_back(Input{p.controllerState(), p.goal(), seen, p.control().v_m_s, p.control().omega_rad_s});
+  });
+  if (inputs.empty())
+  {
+    std::fprintf(stderr, "bench_vpf: %s gave no frames\n", scenario_file.c_str());
+    return 1;
+  }
+  std::vector<long long> step_ns, track_ns;
+  step_ns.reserve(static_cast<size_t>(samples) + inputs.size());
+  track_ns.reserve(step_ns.capacity());
+  long mismatches = 0, dodging = 0;
+  double checksum = 0.0;
+  for (bool first = true; step_ns.size() < static_cast<size_t>(samples); first = false)
+  {
+    hfr::control::VpfController controller(params.vpf, params.robot);
+    for (const Input& in : inputs)
+    {
+      const auto start = Clock::now();
+      const hfr::control::VpfOutput out = controller.step(in.state, in.goal, in.perception, in.perception.stamp_s);
+      const auto mid = Clock::now();
+      controller.track();
+      const auto stop = Clock::now();
+      step_ns.push_back(elapsedNs(start, mid));
+      track_ns.push_back(elapsedNs(mid, stop));
+      checksum += out.v_m_s + out.omega_rad_s;
+      if (!first) continue;
+      mismatches += out.v_m_s != in.v_m_s || out.omega_rad_s != in.omega_rad_s;
+      dodging += out.dodging;
+    }
+  }
+  const Stats step = summarise(step_ns), track = summarise(track_ns);
+  char what[512];
+  std::snprintf(what, sizeof(what),
+                "VpfController as %s/vpf.yaml configures it, the %zu frames of %s replayed (%zu steps, "
+                "prediction %s, dodging in %ld frames; commands differing from the run's: %ld; checksum %.3f):",
+                config_dir.c_str(), inputs.size(), scenario_file.c_str(), step_ns.size(),
+                params.vpf.prediction.enabled ? "on" : "off", dodging, mismatches, checksum);
+  print(what, step, track);
+  return mismatches == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
+  if (argc > 1 && std::string(argv[1]) == "--replay")
+  {
+    try
+    {
+      return replay(argc > 2 ? argv[2] : "config", argc > 3 ? argv[3] : "scenarios/two_humans_one_wall.yaml",
+                    argc > 4 ? std::max(1000L, std::atol(argv[4])) : 20000L);
+    }
+    catch (const std::exception& e)
+    {
+      std::fprintf(stderr, "bench_vpf: %s\n", e.what());
+      return 2;
+    }
+  }
   long iterations = 200000L;
   int walkers = 0;
   for (int a = 1; a < argc; ++a)
@@ -100,7 +216,7 @@ int main(int argc, char** argv)
   std::vector<hfr::Perception> f = frames();
   const hfr::Vec2 goal(8.0, 3.0);
 
-  std::vector<long long> ns(static_cast<size_t>(iterations));
+  std::vector<long long> step_ns(static_cast<size_t>(iterations)), track_ns(step_ns.size());
   double checksum = 0.0;
   for (long i = 0; i < iterations; ++i)
   {
@@ -114,18 +230,20 @@ int main(int argc, char** argv)
     s.pose.y_m = 2.0;
     s.pose.yaw_rad = 0.3;
     s.v_m_s = 0.2;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     const hfr::control::VpfOutput out = controller.step(s, goal, p, t);
-    const auto stop = std::chrono::steady_clock::now();
+    const auto mid = Clock::now();
+    controller.track();
+    const auto stop = Clock::now();
     checksum += out.v_m_s + out.omega_rad_s;
-    ns[static_cast<size_t>(i)] = std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+    step_ns[static_cast<size_t>(i)] = elapsedNs(start, mid);
+    track_ns[static_cast<size_t>(i)] = elapsedNs(mid, stop);
   }
-  std::sort(ns.begin(), ns.end());
-  const long long median = ns[ns.size() / 2];
-  const long long p99 = ns[static_cast<size_t>(static_cast<double>(ns.size() - 1) * 0.99)];
-  std::printf("VpfController::step over %ld iterations%s: median %lld ns, p99 %lld ns, max %lld ns (checksum %.3f)\n",
-              iterations, walkers > 0 ? (", prediction on, " + std::to_string(walkers) + " walkers").c_str() : "",
-              median, p99, ns.back(), checksum);
-  if (walkers == 0) std::printf("target: median <= 2000 ns -> %s\n", median <= 2000 ? "met" : "NOT met");
+  const Stats step = summarise(step_ns), track = summarise(track_ns);
+  char what[160];
+  std::snprintf(what, sizeof(what), "VpfController (library defaults) over %ld iterations%s (checksum %.3f):",
+                iterations, walkers > 0 ? (", prediction on, " + std::to_string(walkers) + " walkers").c_str() : "",
+                checksum);
+  print(what, step, track);
   return 0;
 }

@@ -123,6 +123,9 @@ public:
   /// The fusion core (zone geometry and sensor footprints).
   const evidence::FusionCycle& fusionCycle() const { return fusion_; }
   const control::VpfOutput& control() const { return control_out_; }
+  /// The odometry and goal the controller was given with the last frame.
+  const control::RobotState& controllerState() const { return state_; }
+  const std::optional<Vec2>& goal() const { return goal_; }
   /// The VPF controller (also built, but not stepped, when params.controller is APF).
   const control::VpfController& vpf() const { return controller_; }
   const bridge::FrameCheck& lastCheck() const { return check_; }
