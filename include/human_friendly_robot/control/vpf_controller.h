@@ -103,7 +103,9 @@ public:
   /// @throws std::invalid_argument listing every problem of params.validate(robot)
   VpfController(const VpfParams& params, const RobotConfig& robot);
 
-  /// One control step.
+  /// One control step. The walker prediction dodges with the tracks of the
+  /// frames before this one, moved on to @p now_s: this frame's echoes go
+  /// to the tracker in track(), after the command is sent.
   /// @param state       odometry: pose in odom and measured velocity
   /// @param goal_odom   goal position in odom [m]; nullopt = no goal (IDLE).
   ///                    A different goal restarts goal and stuck bookkeeping.
@@ -114,9 +116,6 @@ public:
   ///                    measured velocity over nominal_period_s)
   /// @return command and diagnostics. STOPPED, GOAL_REACHED and IDLE command
   ///         zero at once (not ramped: the driver brakes at its own limit).
-  /// The walker prediction dodges with the tracks of the frames before
-  /// this one, moved on to @p now_s: this frame's echoes go to the tracker
-  /// in track(), after the command is sent.
   VpfOutput step(const RobotState& state, const std::optional<Vec2>& goal_odom, const Perception& perception,
                  double now_s);
 
