@@ -126,4 +126,55 @@ void vpfMarkers(const control::VpfTerms& terms, const std_msgs::Header& header,
   }
 }
 
+void walkerMarkers(const control::WalkerTracker& tracker, double body_radius_m, const std_msgs::Header& header,
+                   visualization_msgs::MarkerArray& markers)
+{
+  const std::vector<control::WalkerTrack>& tracks = tracker.tracks();
+  for (int k = 0; k < MAX_WALKER_MARKERS; ++k)
+  {
+    visualization_msgs::Marker body, velocity;
+    body.header = velocity.header = header;
+    body.ns = velocity.ns = "walkers";
+    body.id = 2 * k;
+    velocity.id = 2 * k + 1;
+    body.action = velocity.action = visualization_msgs::Marker::DELETE;
+    if (k < static_cast<int>(tracks.size()))
+    {
+      const control::WalkerTrack& t = tracks[static_cast<size_t>(k)];
+      const bool believed = tracker.confident(t);
+      body.action = visualization_msgs::Marker::ADD;
+      body.type = visualization_msgs::Marker::CYLINDER;
+      body.pose.position.x = t.position_m.x();
+      body.pose.position.y = t.position_m.y();
+      body.pose.position.z = 0.05;
+      body.pose.orientation.w = 1.0;
+      body.scale.x = body.scale.y = 2.0 * body_radius_m;
+      body.scale.z = 0.1;
+      body.color.r = believed ? 0.9f : 0.5f;
+      body.color.g = believed ? 0.1f : 0.5f;
+      body.color.b = believed ? 0.8f : 0.5f;
+      body.color.a = believed ? 0.8f : 0.3f;
+      if (believed && t.velocity_m_s.allFinite())
+      {
+        velocity.action = visualization_msgs::Marker::ADD;
+        velocity.type = visualization_msgs::Marker::ARROW;
+        velocity.pose.orientation.w = 1.0;
+        velocity.scale.x = 0.03;  // shaft diameter
+        velocity.scale.y = 0.06;  // head diameter
+        velocity.color = body.color;
+        velocity.color.a = 1.0f;
+        geometry_msgs::Point from, to;
+        from.x = t.position_m.x();
+        from.y = t.position_m.y();
+        to.x = from.x + t.velocity_m_s.x();
+        to.y = from.y + t.velocity_m_s.y();
+        from.z = to.z = 0.1;
+        velocity.points = {from, to};
+      }
+    }
+    markers.markers.push_back(body);
+    markers.markers.push_back(velocity);
+  }
+}
+
 }  // namespace hfr

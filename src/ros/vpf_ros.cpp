@@ -11,6 +11,8 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -171,7 +173,10 @@ void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
   send(outgoing);
   // The walker tracker's fits after the command, off the frame -> command path.
   std::lock_guard<std::mutex> lock(mutex_);
+  const auto start = std::chrono::steady_clock::now();
   controller_->track();
+  track_last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  track_max_ms_ = std::max(track_max_ms_, track_last_ms_);
 }
 
 void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
@@ -207,6 +212,7 @@ void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
 VpfRos::Outgoing VpfRos::makeMessages(const control::VpfOutput& out, const std::string& message, bool markers)
 {
   last_ = out;
+  if (out.dodging) ++frames_dodged_;
   Outgoing o;
   auto cmd = boost::make_shared<geometry_msgs::Twist>();
   cmd->linear.x = out.v_m_s;
@@ -220,6 +226,11 @@ VpfRos::Outgoing VpfRos::makeMessages(const control::VpfOutput& out, const std::
     header.frame_id = robot_.base_frame;
     auto array = boost::make_shared<visualization_msgs::MarkerArray>();
     vpfMarkers(out.terms, header, *array);
+    if (controller_->predicting())
+    {
+      header.frame_id = robot_.odom_frame;
+      walkerMarkers(controller_->walkers(), controller_->params().prediction.body_radius_m, header, *array);
+    }
     o.markers = array;
   }
   return o;
@@ -274,6 +285,17 @@ void VpfRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.addf("obstacle clearance [m]", "%.3f", last_.obstacle_clearance_m);
   status.addf("speed cap [m/s]", "%.3f", last_.speed_cap.max_forward_m_s);
   status.add("last goal problem", goal_problem_);
+  status.add("walker prediction", controller_->predicting() ? "on" : "off");
+  if (!controller_->predicting()) return;
+  const control::WalkerTracker& tracker = controller_->walkers();
+  std::size_t believed = 0;
+  for (const control::WalkerTrack& t : tracker.tracks()) believed += tracker.confident(t) ? 1 : 0;
+  status.add("walkers tracked", tracker.tracks().size());
+  status.add("walkers believed", believed);
+  status.add("frames dodged", frames_dodged_);
+  status.addf("walker tracker update [ms]", "%.3f", track_last_ms_);
+  status.addf("walker tracker update, max since last report [ms]", "%.3f", track_max_ms_);
+  track_max_ms_ = 0.0;
 }
 
 }  // namespace hfr

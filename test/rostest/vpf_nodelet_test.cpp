@@ -1,6 +1,8 @@
 // rostest: the VPF nodelet, loaded from launch/vpf.launch, answers every
 // human_zones with one cmd_vel and a navigation_status; it refuses bad goals
-// and stops on stale or untrusted input.
+// and stops on stale or untrusted input; with vpf/prediction it draws and
+// reports the walkers it tracks.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <human_friendly_robot/HumanZones.h>
@@ -8,12 +10,15 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
+#include <string>
 
 namespace {
 
@@ -215,6 +220,40 @@ TEST_F(VpfNodelet, HumanAheadInTheHumanZoneTakesPriority)
   });
   EXPECT_EQ(status_->vpf_case, "HUMAN") << status_->message;
   EXPECT_LT(cmd_->linear.x, 0.05) << "must not drive on into a person";
+}
+
+TEST_F(VpfNodelet, TrackedWalkersAreDrawnInOdomAndReportedInDiagnostics)
+{
+  // config/vpf.yaml ships vpf/prediction on.
+  visualization_msgs::MarkerArrayConstPtr markers;
+  std::map<std::string, std::string> diagnostics;
+  ros::Subscriber marker_sub = nh_.subscribe<visualization_msgs::MarkerArray>(
+      "visualization", 10, [&](const visualization_msgs::MarkerArrayConstPtr& m) { markers = m; });
+  ros::Subscriber diagnostics_sub = nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArrayConstPtr& a) {
+        for (const diagnostic_msgs::DiagnosticStatus& s : a->status)
+          if (s.name.find("vpf controller") != std::string::npos)
+            for (const diagnostic_msgs::KeyValue& kv : s.values) diagnostics[kv.key] = kv.value;
+      });
+  ASSERT_TRUE(waitFor([&] { return marker_sub.getNumPublishers() > 0; }, 10.0));
+  sendGoal("odom", 3.0, 0.0);
+  // Someone walking at the robot from 2.5 m ahead at 0.4 m/s for 2 s.
+  int k = 0;
+  cycle(40, [&](HumanZones& z) {
+    z.zones[0].decision = ZoneState::HUMAN;
+    z.zones[0].range_m = static_cast<float>(2.5 - 0.02 * k++);
+    z.zones[0].bearing_rad = 0.0f;
+  });
+  ASSERT_TRUE(waitFor([&] { return diagnostics.count("walkers tracked") > 0; }, 3.0));
+  EXPECT_EQ(diagnostics["walker prediction"], "on");
+  EXPECT_GE(std::stoi(diagnostics["walkers tracked"]), 1);
+  EXPECT_GE(std::stod(diagnostics["walker tracker update, max since last report [ms]"]), 0.0);
+  ASSERT_TRUE(markers);
+  bool walker = false;
+  for (const visualization_msgs::Marker& m : markers->markers)
+    walker = walker || (m.ns == "walkers" && m.action == visualization_msgs::Marker::ADD &&
+                        m.header.frame_id == "odom" && m.pose.position.x > 1.5);
+  EXPECT_TRUE(walker) << "no walker marker in odom ahead of the robot";
 }
 
 }  // namespace

@@ -134,6 +134,9 @@ public:
   const RobotConfig& robot() const { return robot_; }
   /// The eq. 3-5 worst case computed for the configured robot.
   const HumanZoneModel& humanZoneModel() const { return human_zone_model_; }
+  /// The walker prediction runs: enabled, and for the human-priority VPF
+  /// only (it follows HUMAN echoes, which the baseline does not have).
+  bool predicting() const { return params_.prediction.enabled && params_.human_priority; }
   /// The people followed for PredictionParams (empty when it is off).
   const WalkerTracker& walkers() const { return walkers_; }
   /// From now on the walkers are @p tracks (odom), given before each step,
@@ -203,9 +206,6 @@ private:
   /// predicted walkers (PredictionParams), within out.speed_cap.
   void dodgeWalkers(const RobotState& state, const Perception& perception, double now_s, VpfOutput& out, double& v,
                     double& omega);
-  /// The walker prediction runs: enabled, and for the human-priority VPF
-  /// only (it follows HUMAN echoes, which the baseline does not have).
-  bool predicting() const { return params_.prediction.enabled && params_.human_priority; }
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

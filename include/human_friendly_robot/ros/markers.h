@@ -23,4 +23,17 @@ void zoneMarkers(const Perception& perception, const std_msgs::Header& header,
 void vpfMarkers(const control::VpfTerms& terms, const std_msgs::Header& header,
                 visualization_msgs::MarkerArray& markers);
 
+/// Marker slots of walkerMarkers(): tracks beyond these are not drawn.
+constexpr int MAX_WALKER_MARKERS = 8;
+
+/// The walker tracker's people (namespace "walkers", in the header's frame,
+/// the tracker's odom), appended to @p markers: per track a disc of
+/// @p body_radius_m, magenta when the dodge believes it
+/// (WalkerTracker::confident), grey otherwise, and for a believed one an
+/// arrow of its velocity (1 m per m/s); ids 2k and 2k + 1 for slot k. Unused
+/// slots are deleted: a DELETEALL would also clear the fusion's and the VPF
+/// terms' markers on the same topic.
+void walkerMarkers(const control::WalkerTracker& tracker, double body_radius_m, const std_msgs::Header& header,
+                   visualization_msgs::MarkerArray& markers);
+
 }  // namespace hfr

@@ -4,8 +4,10 @@
 /// Subscribed: `move_base_simple/goal` (geometry_msgs/PoseStamped, any frame tf
 /// can transform to odom), `odom` (nav_msgs/Odometry), `human_zones`.
 /// Published: `cmd_vel` (geometry_msgs/Twist), `navigation_status`
-/// (NavigationStatus), `visualization` (MarkerArray of the velocity terms),
-/// `diagnostics`.
+/// (NavigationStatus), `visualization` (MarkerArray of the velocity terms
+/// and, with vpf/prediction, the tracked walkers in odom), `diagnostics`
+/// (with vpf/prediction also the walkers tracked and believed, the frames
+/// dodged and the tracker's update time, which runs after the command).
 /// Private parameters: `robot` (config/robot.yaml), `vpf` (config/vpf.yaml).
 /// The controller's time is the stamp of the human_zones message (the sensor
 /// frame's time). navigation_status is also published when a goal is
@@ -86,6 +88,9 @@ private:
   uint64_t steps_ = 0;
   uint64_t refused_goals_ = 0;
   uint64_t stale_stops_ = 0;
+  uint64_t frames_dodged_ = 0;
+  double track_last_ms_ = 0.0;  // the walker tracker's last update (VpfController::track())
+  double track_max_ms_ = 0.0;   // its longest since the last diagnostics report
 
   ros::Subscriber goal_sub_;
   ros::Subscriber odom_sub_;
