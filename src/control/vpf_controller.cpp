@@ -119,11 +119,12 @@ void VpfController::reset()
   tracking_pending_ = false;
 }
 
-void VpfController::track()
+bool VpfController::track()
 {
-  if (!tracking_pending_) return;
+  if (!tracking_pending_) return false;
   tracking_pending_ = false;
   walkers_.update(tracking_pose_, tracking_perception_, tracking_s_);
+  return true;
 }
 
 VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason, double now_s)
@@ -339,6 +340,7 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   if (has_prev_ && now_s < prev_time_s_)
   {
     // Time went backwards (replay, clock reset): no history is trustworthy.
+    walkers_.reset();  // the dodge would take the old tracks before track() saw the clock
     obstacle_side_.reset();
     human_side_.reset();
     escape_until_s_ = -INF;
@@ -498,8 +500,9 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
                                  VpfOutput& out, double& v, double& omega)
 {
   const PredictionParams& p = params_.prediction;
-  // The tracker's tracks are of the frames before this one (track()); the
-  // simulator's truth is given for this one.
+  // The tracker's tracks are of the frames before this one (track()); an
+  // override is given for this one (hfr_run --walker-truth moves the
+  // tracker's tracks it corrects on itself).
   const double since_s = has_walker_override_ ? 0.0 : std::max(0.0, now_s - walkers_.stampS());
   PredictionScene& scene = walker_scene_;
   scene.walker_positions.clear();

@@ -1,5 +1,6 @@
 #include "human_friendly_robot/pipeline/inprocess.h"
 
+#include "human_friendly_robot/common/wire.h"
 #include "human_friendly_robot/config/bridge_params_yaml.h"
 #include "human_friendly_robot/config/fusion_params_yaml.h"
 #include "human_friendly_robot/config/robot_config_yaml.h"
@@ -8,6 +9,7 @@
 #include "human_friendly_robot/sim/ground_truth.h"
 #include "human_friendly_robot/sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -113,13 +115,14 @@ private:
 std::vector<control::WalkerTrack> matchedTracks(const std::vector<control::WalkerTrack>& tracks,
                                                 WalkerTruth::Source source,
                                                 const std::vector<sim::HumanState>& humans,
-                                                const Pose2& odom_origin)
+                                                const Pose2& odom_origin, double ahead_s)
 {
   using Source = WalkerTruth::Source;
   if (!correctsTracks(source)) return tracks;
   std::vector<control::WalkerTrack> out;
   for (control::WalkerTrack t : tracks)
   {
+    t.position_m += ahead_s * t.velocity_m_s;
     const Vec2 world_m = odom_origin.toParent(t.position_m);
     const sim::HumanState* nearest = nullptr;
     double gap_m = NEAR_PERSON_M;
@@ -184,8 +187,9 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
         const control::WalkerTracker& tracker = pipeline.vpf().walkers();
         for (const control::WalkerTrack& t : tracker.tracks())
           if (tracker.confident(t)) confident.push_back(t);
-        pipeline.overrideWalkers(
-            matchedTracks(confident, params.walker_truth.source, simulator.world().humans(), scenario.robot_start));
+        const double ahead_s = std::max(0.0, peerStampSeconds(f.utime) - tracker.stampS());
+        pipeline.overrideWalkers(matchedTracks(confident, params.walker_truth.source, simulator.world().humans(),
+                                               scenario.robot_start, ahead_s));
       }
       else if (params.walker_truth.source != WalkerTruth::Source::TRACKER)
         pipeline.overrideWalkers(truth.update(simulator, scenario.robot_start, pipeline.fusion().perception));

@@ -78,9 +78,10 @@ std::optional<MotorCommand> Pipeline::onSensorFrame(const McuFrame& frame)
   fusion_.fuse(fusion_in_, fusion_out_);
   control_out_ = apf_ ? apf_->step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s)
                       : controller_.step(state_, goal_, fusion_out_.perception, fusion_out_.perception.stamp_s);
+  ++control_steps_;
   commander_.setTwist({control_out_.v_m_s, control_out_.omega_rad_s}, t);
   const std::optional<MotorCommand> command = commander_.next(t, frame.utime);
-  if (!apf_) controller_.track();  // after the command, as the nodelet does
+  controller_.track();  // after the command, as the nodelet does
   return command;
 }
 

@@ -174,7 +174,7 @@ void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
   // The walker tracker's fits after the command, off the frame -> command path.
   std::lock_guard<std::mutex> lock(mutex_);
   const auto start = std::chrono::steady_clock::now();
-  controller_->track();
+  if (!controller_->track()) return;  // a refused step leaves nothing to track
   track_last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   track_max_ms_ = std::max(track_max_ms_, track_last_ms_);
 }

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <optional>
 #include <stdexcept>
@@ -112,12 +113,30 @@ long long elapsedNs(Clock::time_point start, Clock::time_point stop)
   return std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
 }
 
-void print(const char* what, const Stats& step, const Stats& track)
+/// One step() and the track() after it, each timed into @p step_ns and @p track_ns.
+hfr::control::VpfOutput timedStep(hfr::control::VpfController& controller, const hfr::control::RobotState& state,
+                                  const std::optional<hfr::Vec2>& goal, const hfr::Perception& perception,
+                                  std::vector<long long>& step_ns, std::vector<long long>& track_ns)
 {
+  const auto start = Clock::now();
+  const hfr::control::VpfOutput out = controller.step(state, goal, perception, perception.stamp_s);
+  const auto mid = Clock::now();
+  controller.track();
+  const auto stop = Clock::now();
+  step_ns.push_back(elapsedNs(start, mid));
+  track_ns.push_back(elapsedNs(mid, stop));
+  return out;
+}
+
+/// @p target: print the verdict on the 2 us step target (which is for the
+/// controller as configured, not for the synthetic walkers' worst case).
+void print(const char* what, std::vector<long long>& step_ns, std::vector<long long>& track_ns, bool target)
+{
+  const Stats step = summarise(step_ns), track = summarise(track_ns);
   std::printf("%s\n  step (frame -> command): median %lld ns, p99 %lld ns, max %lld ns\n"
               "  track (after the command): median %lld ns, p99 %lld ns, max %lld ns\n",
               what, step.median, step.p99, step.max, track.median, track.p99, track.max);
-  std::printf("target: step median <= 2000 ns -> %s\n", step.median <= 2000 ? "met" : "NOT met");
+  if (target) std::printf("target: step median <= 2000 ns -> %s\n", step.median <= 2000 ? "met" : "NOT met");
 }
 
 /// One input of the controller: what the pipeline gave it for one frame, and the command it gave back.
@@ -134,11 +153,13 @@ int replay(const std::string& config_dir, const std::string& scenario_file, long
   const hfr::pipeline::PipelineParams params = hfr::pipeline::loadPipelineParams(config_dir);
   const hfr::sim::Scenario scenario = hfr::sim::loadScenario(scenario_file, params.robot.radius_m);
   std::vector<Input> inputs;
+  std::uint64_t steps = 0;
   hfr::pipeline::runInProcess(scenario, params, [&](const hfr::sim::Simulator&, const hfr::pipeline::Pipeline& p) {
-    const hfr::Perception& seen = p.fusion().perception;
-    // A frame the bridge dropped was not stepped.
-    if (!inputs.empty() && seen.stamp_s == inputs.back().perception.stamp_s) return;
-    inputs.push_back(Input{p.controllerState(), p.goal(), seen, p.control().v_m_s, p.control().omega_rad_s});
+    // A dropped or missing frame (sensor dropout) was not stepped.
+    if (p.controlSteps() == steps) return;
+    steps = p.controlSteps();
+    inputs.push_back(
+        Input{p.controllerState(), p.goal(), p.fusion().perception, p.control().v_m_s, p.control().omega_rad_s});
   });
   if (inputs.empty())
   {
@@ -155,27 +176,20 @@ int replay(const std::string& config_dir, const std::string& scenario_file, long
     hfr::control::VpfController controller(params.vpf, params.robot);
     for (const Input& in : inputs)
     {
-      const auto start = Clock::now();
-      const hfr::control::VpfOutput out = controller.step(in.state, in.goal, in.perception, in.perception.stamp_s);
-      const auto mid = Clock::now();
-      controller.track();
-      const auto stop = Clock::now();
-      step_ns.push_back(elapsedNs(start, mid));
-      track_ns.push_back(elapsedNs(mid, stop));
+      const hfr::control::VpfOutput out = timedStep(controller, in.state, in.goal, in.perception, step_ns, track_ns);
       checksum += out.v_m_s + out.omega_rad_s;
       if (!first) continue;
       mismatches += out.v_m_s != in.v_m_s || out.omega_rad_s != in.omega_rad_s;
       dodging += out.dodging;
     }
   }
-  const Stats step = summarise(step_ns), track = summarise(track_ns);
   char what[512];
   std::snprintf(what, sizeof(what),
                 "VpfController as %s/vpf.yaml configures it, the %zu frames of %s replayed (%zu steps, "
                 "prediction %s, dodging in %ld frames; commands differing from the run's: %ld; checksum %.3f):",
                 config_dir.c_str(), inputs.size(), scenario_file.c_str(), step_ns.size(),
                 params.vpf.prediction.enabled ? "on" : "off", dodging, mismatches, checksum);
-  print(what, step, track);
+  print(what, step_ns, track_ns, true);
   return mismatches == 0 ? 0 : 1;
 }
 
@@ -216,7 +230,9 @@ int main(int argc, char** argv)
   std::vector<hfr::Perception> f = frames();
   const hfr::Vec2 goal(8.0, 3.0);
 
-  std::vector<long long> step_ns(static_cast<size_t>(iterations)), track_ns(step_ns.size());
+  std::vector<long long> step_ns, track_ns;
+  step_ns.reserve(static_cast<size_t>(iterations));
+  track_ns.reserve(step_ns.capacity());
   double checksum = 0.0;
   for (long i = 0; i < iterations; ++i)
   {
@@ -230,20 +246,13 @@ int main(int argc, char** argv)
     s.pose.y_m = 2.0;
     s.pose.yaw_rad = 0.3;
     s.v_m_s = 0.2;
-    const auto start = Clock::now();
-    const hfr::control::VpfOutput out = controller.step(s, goal, p, t);
-    const auto mid = Clock::now();
-    controller.track();
-    const auto stop = Clock::now();
+    const hfr::control::VpfOutput out = timedStep(controller, s, goal, p, step_ns, track_ns);
     checksum += out.v_m_s + out.omega_rad_s;
-    step_ns[static_cast<size_t>(i)] = elapsedNs(start, mid);
-    track_ns[static_cast<size_t>(i)] = elapsedNs(mid, stop);
   }
-  const Stats step = summarise(step_ns), track = summarise(track_ns);
   char what[160];
   std::snprintf(what, sizeof(what), "VpfController (library defaults) over %ld iterations%s (checksum %.3f):",
                 iterations, walkers > 0 ? (", prediction on, " + std::to_string(walkers) + " walkers").c_str() : "",
                 checksum);
-  print(what, step, track);
+  print(what, step_ns, track_ns, walkers == 0);
   return 0;
 }

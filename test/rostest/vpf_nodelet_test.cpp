@@ -244,10 +244,14 @@ TEST_F(VpfNodelet, TrackedWalkersAreDrawnInOdomAndReportedInDiagnostics)
     z.zones[0].range_m = static_cast<float>(2.5 - 0.02 * k++);
     z.zones[0].bearing_rad = 0.0f;
   });
-  ASSERT_TRUE(waitFor([&] { return diagnostics.count("walkers tracked") > 0; }, 3.0));
+  // A report from after the walk (the first ones may be from before it).
+  EXPECT_TRUE(waitFor(
+      [&] { return diagnostics.count("walkers tracked") > 0 && std::stoi(diagnostics["walkers tracked"]) >= 1; },
+      3.0));
   EXPECT_EQ(diagnostics["walker prediction"], "on");
-  EXPECT_GE(std::stoi(diagnostics["walkers tracked"]), 1);
-  EXPECT_GE(std::stod(diagnostics["walker tracker update, max since last report [ms]"]), 0.0);
+  ASSERT_EQ(diagnostics.count("walker tracker update [ms]"), 1u);
+  const double update_ms = std::stod(diagnostics["walker tracker update [ms]"]);
+  EXPECT_TRUE(std::isfinite(update_ms) && update_ms > 0.0) << update_ms;
   ASSERT_TRUE(markers);
   bool walker = false;
   for (const visualization_msgs::Marker& m : markers->markers)

@@ -123,7 +123,8 @@ public:
   /// if that step left them; the next step() does it otherwise. Call it
   /// after sending the step's command: the tracker's fits, the largest part
   /// of a step, then lie between frames, not between a frame and its command.
-  void track();
+  /// @return whether there was an update to run
+  bool track();
 
   /// Forgets every history (ramp, goal, rotation sides, stuck state).
   void reset();

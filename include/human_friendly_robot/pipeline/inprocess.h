@@ -47,13 +47,16 @@ constexpr double NEAR_PERSON_M = 0.5;
 bool echoNearPerson(const ZoneReport& zone, const Pose2& robot_pose, const sim::HumanState& person);
 
 /// WalkerTruth::Source::MATCHED*: of @p tracks (odom, whose origin is
-/// @p odom_origin in the world), those within NEAR_PERSON_M of some person's
-/// body rim, each corrected from the nearest such person by @p source
-/// (MATCHED: not at all). Any other source returns @p tracks as they are.
+/// @p odom_origin in the world; the tracker's, @p ahead_s [s] before
+/// @p humans, and moved on by as much at their own velocity, as the
+/// controller moves its tracker's), those within NEAR_PERSON_M of some
+/// person's body rim, each corrected from the nearest such person by
+/// @p source (MATCHED: not at all). Any other source returns @p tracks as
+/// they are.
 std::vector<control::WalkerTrack> matchedTracks(const std::vector<control::WalkerTrack>& tracks,
                                                 WalkerTruth::Source source,
                                                 const std::vector<sim::HumanState>& humans,
-                                                const Pose2& odom_origin);
+                                                const Pose2& odom_origin, double ahead_s);
 
 /// Runs @p scenario to its end (goal or duration) with @p params. The goal is
 /// given in odom (the start pose). Detection counts compare every zone's

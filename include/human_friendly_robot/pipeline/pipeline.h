@@ -19,6 +19,7 @@
 #include "human_friendly_robot/control/vpf_controller.h"
 #include "human_friendly_robot/evidence/fusion_cycle.h"
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -123,9 +124,12 @@ public:
   /// The fusion core (zone geometry and sensor footprints).
   const evidence::FusionCycle& fusionCycle() const { return fusion_; }
   const control::VpfOutput& control() const { return control_out_; }
-  /// The odometry and goal the controller was given with the last frame.
+  /// The odometry and goal the controller is given with the next frame (and
+  /// was given with the last, until onMotorState()).
   const control::RobotState& controllerState() const { return state_; }
   const std::optional<Vec2>& goal() const { return goal_; }
+  /// Frames the controller has been stepped with.
+  std::uint64_t controlSteps() const { return control_steps_; }
   /// The VPF controller (also built, but not stepped, when params.controller is APF).
   const control::VpfController& vpf() const { return controller_; }
   const bridge::FrameCheck& lastCheck() const { return check_; }
@@ -146,6 +150,7 @@ private:
   evidence::SensorFrame fusion_in_;
   evidence::FusionOutput fusion_out_;
   control::VpfOutput control_out_;
+  std::uint64_t control_steps_ = 0;
 };
 
 }  // namespace hfr::pipeline

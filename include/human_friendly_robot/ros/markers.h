@@ -27,7 +27,8 @@ void vpfMarkers(const control::VpfTerms& terms, const std_msgs::Header& header,
 constexpr int MAX_WALKER_MARKERS = 8;
 
 /// The walker tracker's people (namespace "walkers", in the header's frame,
-/// the tracker's odom), appended to @p markers: per track a disc of
+/// the tracker's odom, where its last update put them: the frame before the
+/// command's), appended to @p markers: per track a disc of
 /// @p body_radius_m, magenta when the dodge believes it
 /// (WalkerTracker::confident), grey otherwise, and for a believed one an
 /// arrow of its velocity (1 m per m/s); ids 2k and 2k + 1 for slot k. Unused

@@ -953,7 +953,8 @@ TEST(VpfController, TheWalkerTrackerTakesAFramesEchoesAfterItsCommand)
 {
   // step() leaves the frame's HUMAN echoes to track(), so that the tracker's
   // fits are not between a sensor frame and its command; a step whose
-  // caller did not call track() runs the last one first.
+  // caller did not call track() runs the last one first. (From t = 1 s: a
+  // tracker that never ran is stamped 0.)
   VpfParams params;
   params.prediction.enabled = true;
   VpfController c(params, robot());
@@ -963,23 +964,79 @@ TEST(VpfController, TheWalkerTrackerTakesAFramesEchoesAfterItsCommand)
     put(p, hfr::ZoneClass::HUMAN, 1.5, 0.0);
     return c.step(at(0.0, 0.0, 0.0, t_s), goal, p, t_s);
   };
-  EXPECT_EQ(frame(0.0).status, NavStatus::MOVING);
+  EXPECT_EQ(frame(1.0).status, NavStatus::MOVING);
   EXPECT_TRUE(c.walkers().tracks().empty());
-  c.track();
+  EXPECT_TRUE(c.track());
   ASSERT_EQ(c.walkers().tracks().size(), 1u);
-  EXPECT_EQ(c.walkers().stampS(), 0.0);
-  frame(0.05);
-  EXPECT_EQ(c.walkers().stampS(), 0.0);
-  frame(0.1);  // without track() after 0.05: this step ran it
-  EXPECT_EQ(c.walkers().stampS(), 0.05);
-  c.track();
-  EXPECT_EQ(c.walkers().stampS(), 0.1);
+  EXPECT_EQ(c.walkers().stampS(), 1.0);
+  EXPECT_FALSE(c.track());  // nothing left
+  frame(1.05);
+  EXPECT_EQ(c.walkers().stampS(), 1.0);
+  frame(1.1);  // without track() after 1.05: this step ran it
+  EXPECT_EQ(c.walkers().stampS(), 1.05);
+  EXPECT_TRUE(c.track());
+  EXPECT_EQ(c.walkers().stampS(), 1.1);
   ASSERT_EQ(c.walkers().tracks().size(), 1u);
   // reset() forgets a frame left for track() too.
-  frame(0.15);
+  frame(1.15);
   c.reset();
-  c.track();
+  EXPECT_FALSE(c.track());
   EXPECT_TRUE(c.walkers().tracks().empty());
+  // So does the clock going back: the tracks of before are not dodged.
+  for (int k = 0; k < 30; ++k)
+  {
+    frame(2.0 + 0.05 * k);
+    c.track();
+  }
+  ASSERT_FALSE(c.walkers().tracks().empty());
+  frame(0.5);
+  EXPECT_TRUE(c.walkers().tracks().empty());
+}
+
+TEST(VpfController, TheDodgeMovesTheTrackersWalkersOnToTheFramesTime)
+{
+  // Someone walking at the robot from 2.6 m at 0.6 m/s for 2 s, tracked with
+  // the alpha-beta filter alone (believed once 1 s old); the robot drives
+  // at them. A step 0.3 s after the tracker's last update dodges them when
+  // they are within dodge_range_m only once moved on by those 0.3 s; 0.6 s
+  // after it (beyond coast_s, 0.5 s) the track is gone.
+  VpfParams params;
+  params.prediction.enabled = true;
+  params.prediction.fit_window_s = 0.0;
+  params.prediction.fit_min_s = 0.0;
+  const Vec2 goal(6.0, 0.0);
+  constexpr int FRAMES = 40;
+  auto walk = [&](VpfController& c) {
+    for (int k = 0; k <= FRAMES; ++k)
+    {
+      const double t = 1.0 + 0.05 * k;
+      hfr::Perception p = eightZones(t);
+      put(p, hfr::ZoneClass::HUMAN, 2.6 - 0.6 * 0.05 * k, 0.0);
+      c.step(at(0.0, 0.0, 0.0, t, 0.5), goal, p, t);
+      c.track();
+    }
+  };
+  VpfController probe(params, robot());
+  walk(probe);
+  ASSERT_EQ(probe.walkers().tracks().size(), 1u);
+  const WalkerTrack& w = probe.walkers().tracks()[0];
+  ASSERT_TRUE(probe.walkers().confident(w));
+  ASSERT_LT(w.velocity_m_s.x(), -0.3);
+  const double rim_m = robot().radius_m + params.prediction.body_radius_m;
+  const double gap_m = w.position_m.norm() - rim_m, moved_gap_m = (w.position_m + 0.3 * w.velocity_m_s).norm() - rim_m;
+  ASSERT_LT(moved_gap_m, gap_m - 0.05);
+  params.prediction.dodge_range_m = 0.5 * (gap_m + moved_gap_m);
+  const double last_s = 1.0 + 0.05 * FRAMES;
+  auto later = [&](double after_s) {
+    VpfController c(params, robot());
+    walk(c);
+    return c.step(at(0.0, 0.0, 0.0, last_s + after_s, 0.5), goal, eightZones(last_s + after_s), last_s + after_s);
+  };
+  EXPECT_TRUE(later(0.3).dodging);
+  EXPECT_FALSE(later(0.6).dodging);
+  // Not moved on (0.3 s earlier), the walker is beyond the range.
+  params.prediction.dodge_range_m = gap_m - 0.02;
+  EXPECT_FALSE(later(0.0).dodging);
 }
 
 TEST(VpfController, PredictionParamsAreValidated)

@@ -141,20 +141,25 @@ TEST(InProcess, MatchedTracksDropFalseTracksAndTakeThePersonsMotion)
                                                       {far_odom, Vec2(0.5, 0.5), 0.0, 2.0}};
   const std::vector<hfr::sim::HumanState> people{person};
 
-  const auto kept = hfr::pipeline::matchedTracks(tracks, Source::MATCHED, people, odom_origin);
+  const auto kept = hfr::pipeline::matchedTracks(tracks, Source::MATCHED, people, odom_origin, 0.0);
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_EQ(kept[0].position_m, near_odom);
   EXPECT_EQ(kept[0].velocity_m_s, Vec2(0.1, 0.0));  // the tracker's estimate
 
-  const auto velocity = hfr::pipeline::matchedTracks(tracks, Source::MATCHED_VELOCITY, people, odom_origin);
+  const auto velocity = hfr::pipeline::matchedTracks(tracks, Source::MATCHED_VELOCITY, people, odom_origin, 0.0);
   ASSERT_EQ(velocity.size(), 1u);
   EXPECT_EQ(velocity[0].position_m, near_odom);
   EXPECT_NEAR(velocity[0].velocity_m_s.x(), 0.8, 1e-12);  // world +y is odom +x
   EXPECT_NEAR(velocity[0].velocity_m_s.y(), 0.0, 1e-12);
 
-  const auto state = hfr::pipeline::matchedTracks(tracks, Source::MATCHED_STATE, people, odom_origin);
+  const auto state = hfr::pipeline::matchedTracks(tracks, Source::MATCHED_STATE, people, odom_origin, 0.5);
   ASSERT_EQ(state.size(), 1u);
   EXPECT_NEAR((odom_origin.toParent(state[0].position_m) - person.position_m).norm(), 0.0, 1e-12);
 
-  EXPECT_EQ(hfr::pipeline::matchedTracks(tracks, Source::TRACKER, people, odom_origin).size(), 2u);
+  EXPECT_EQ(hfr::pipeline::matchedTracks(tracks, Source::TRACKER, people, odom_origin, 0.0).size(), 2u);
+  // The tracker's tracks are of the frame before: moved on at their own
+  // velocity (the person's position replaces it for MATCHED_STATE, above).
+  const auto later = hfr::pipeline::matchedTracks(tracks, Source::MATCHED, people, odom_origin, 0.5);
+  ASSERT_EQ(later.size(), 1u);
+  EXPECT_NEAR((later[0].position_m - (near_odom + 0.5 * Vec2(0.1, 0.0))).norm(), 0.0, 1e-12);
 }
