@@ -50,6 +50,19 @@ vpf:
     # head_on_corridor a seed, 1.6 m all of them (docs/benchmark.md,
     # "Twelfth round").
     human_pass_range_m: 2.2
+    # The paper's rule (no obstacle terms while a human is in A0) except for
+    # something small (compact_object/max_zones echo zones: a post, or a
+    # PIR-blind person fusion takes for an object, not a wall) in the front
+    # zone or its two neighbours while every person in A0 is behind the
+    # robot: getting away from someone behind, the robot drove at 0.5 m/s
+    # into a person standing ahead (gen_0431_standing, 52 -> 34 % of its
+    # time within 0.45 m). Six suites: 51 (37) -> 50 (38) human contacts, 5 -> 3
+    # obstacle contacts, 2.02 -> 1.99 %; seeds 1-6 65 (48) -> 64 (49), 2 ->
+    # 3, 2.18 -> 2.17 %; over 300 seeds the paper's scenario 210 -> 209,
+    # standing_person 220 -> 222; the front zone alone (0.785) 56 (41), 4,
+    # 2.01 %, 207, 221. For every obstacle ahead, small or not, the paper's
+    # scenario lost 9-12 of 150 (docs/benchmark.md, "Nineteenth round").
+    obstacle_ahead_near_human_rad: 0.8
   limits:
     # Opt-in, beyond the paper: back away (up to this speed) from a person
     # walking at the robot instead of turning on the spot first (0 = forward only).

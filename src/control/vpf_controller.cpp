@@ -168,31 +168,36 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
   const ZoneShape& a1 = params_.field.obstacle_zone;  // A1
   const double r = robot_.radius_m;
 
-  auto consider = [&](ZoneClass decision, double range_m, double bearing_rad, bool planar) {
+  auto consider = [&](ZoneClass decision, double range_m, double bearing_rad, bool planar, int zone) {
     if (!(range_m < INF)) return;  // no echo
     const double clearance = range_m - r;  // d_obs of eq. 8-10: from the robot's rim
+    const Detection d{true, clearance, bearing_rad, zone};
     if (decision == ZoneClass::HUMAN && a0.contains(clearance, bearing_rad))
     {
-      if (clearance < human.clearance_m) human = Detection{true, clearance, bearing_rad};
-      if (!planar && clearance < off_wall_human.clearance_m) off_wall_human = Detection{true, clearance, bearing_rad};
-      if (params_.field.sum_human_terms) addHuman(Detection{true, clearance, bearing_rad});
+      if (clearance < human.clearance_m) human = d;
+      if (!planar && clearance < off_wall_human.clearance_m) off_wall_human = d;
+      if (params_.field.sum_human_terms) addHuman(d);
       return;
     }
     if (decision == ZoneClass::FREE) return;
     // OBJECT, UNKNOWN with an echo, and a human outside A0 are obstacles for eq. 11.
-    if (a1.contains(clearance, bearing_rad) && clearance < obstacle.clearance_m)
-      obstacle = Detection{true, clearance, bearing_rad};
+    if (a1.contains(clearance, bearing_rad) && clearance < obstacle.clearance_m) obstacle = d;
   };
 
   if (perception.zones.empty())
   {
     if (perception.nearest_human.valid)
-      consider(ZoneClass::HUMAN, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, true);
+      consider(ZoneClass::HUMAN, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, true, -1);
     if (perception.nearest_obstacle.valid)
-      consider(ZoneClass::OBJECT, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad, true);
+      consider(ZoneClass::OBJECT, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad, true,
+               -1);
     return;
   }
-  for (const ZoneReport& z : perception.zones) consider(z.decision, z.range_m, z.bearing_rad, z.planar);
+  for (std::size_t i = 0; i < perception.zones.size(); ++i)
+  {
+    const ZoneReport& z = perception.zones[i];
+    consider(z.decision, z.range_m, z.bearing_rad, z.planar, static_cast<int>(i));
+  }
   std::sort(humans_.begin(), humans_.end(),
             [](const Detection& a, const Detection& b) { return a.clearance_m < b.clearance_m; });
 }
@@ -237,6 +242,22 @@ void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local,
   t.v_rot_human = rotationAheadWeight(h0.bearing_rad) *
                   rotationalVelocity(f.human_rotation_gain, h0.clearance_m, h0.bearing_rad, f.human_decay_m,
                                      f.min_distance_m, side);
+}
+
+bool VpfController::obstacleTermsNearHuman(const Perception& perception, const Detection& human,
+                                           const Detection& obstacle) const
+{
+  const double half_rad = params_.field.obstacle_ahead_near_human_rad;
+  if (!(half_rad > 0.0) || obstacle.zone < 0 || std::fabs(wrapAngle(obstacle.bearing_rad)) > half_rad) return false;
+  // Everyone in A0 behind (the side sonars' axes, at +-1.570796 rad, are
+  // not): the human terms push the robot ahead.
+  if (std::cos(human.bearing_rad) > 0.0) return false;
+  for (const Detection& h : humans_)
+    if (std::cos(h.bearing_rad) > 0.0) return false;
+  // Not a person beyond A0: something fusion did not take for one.
+  const std::size_t i = static_cast<std::size_t>(obstacle.zone);
+  return perception.zones[i].decision != ZoneClass::HUMAN &&
+         clusterSize(perception, i) <= params_.compact_object.max_zones;
 }
 
 void VpfController::passTerm(const Perception& perception, const Vec2& goal_local, double now_s, VpfTerms& t)
@@ -598,8 +619,9 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     humanTerms(human, goal_local, perception, now_s, t);
   }
   else if (obstacle.valid)
-  {
     out.vpf_case = VpfCase::OBSTACLE;
+  if (obstacle.valid && (!human.valid || obstacleTermsNearHuman(perception, human, obstacle)))
+  {
     if (params_.gnron.enabled && d_goal < params_.gnron.influence_m)
       out.gnron_scale = std::pow(d_goal / params_.gnron.influence_m, params_.gnron.exponent);  // Ge & Cui 2000
     // While an escape follows the boundary, V_rot turns the escape's way.

@@ -30,6 +30,9 @@ std::vector<std::string> FieldParams::validate() const
   if (!(std::isfinite(human_pass_half_angle_rad) && human_pass_half_angle_rad > 0.0 &&
         human_pass_half_angle_rad <= 0.5 * PI))
     e.push_back("human_pass_half_angle_rad must be in (0, pi/2]");
+  if (!(std::isfinite(obstacle_ahead_near_human_rad) && obstacle_ahead_near_human_rad >= 0.0 &&
+        obstacle_ahead_near_human_rad <= PI))
+    e.push_back("obstacle_ahead_near_human_rad must be in [0, pi]");
   if (!positiveFinite(min_distance_m)) e.push_back("min_distance_m must be > 0 m");
   if (!(std::isfinite(rotation_hysteresis) && rotation_hysteresis >= 0.0 && rotation_hysteresis < 1.0))
     e.push_back("rotation_hysteresis must be in [0, 1)");

@@ -160,6 +160,7 @@ private:
     bool valid = false;
     double clearance_m = std::numeric_limits<double>::infinity();
     double bearing_rad = 0.0;
+    int zone = -1;  ///< index in Perception::zones; -1: from the nearest summaries
   };
 
   VpfOutput stop(VpfOutput out, NavStatus status, StopReason reason, double now_s);
@@ -194,6 +195,8 @@ private:
   void findDetections(const Perception& perception, Detection& human, Detection& obstacle,
                       Detection& off_wall_human);
   int freerSide(const Perception& perception) const;
+  /// The obstacle terms act in the human case too (FieldParams::obstacle_ahead_near_human_rad).
+  bool obstacleTermsNearHuman(const Perception& perception, const Detection& human, const Detection& obstacle) const;
   /// The human case of eq. 11 (V_rephuman, V_roth) into @p terms.
   void humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception, double now_s,
                   VpfTerms& terms);

@@ -872,6 +872,38 @@ TEST(VpfController, StillPersonMarginMustBeFinite)
   EXPECT_TRUE(params.validate().empty());
 }
 
+TEST(VpfController, SomethingSmallAheadKeepsItsObstacleTermsWhileThePeopleAreBehind)
+{
+  // A person 0.2 m behind (in the default A0: the human case) and something 0.4 m ahead.
+  const Vec2 goal(6.0, 0.0);
+  auto v_rep = [&](double half_rad, double person_bearing_rad, bool wall) {
+    VpfParams params;
+    params.field.obstacle_ahead_near_human_rad = half_rad;
+    VpfController c(params, robot());
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + 0.2, person_bearing_rad);
+    put(p, hfr::ZoneClass::OBJECT, robot().radius_m + 0.4, 0.0);
+    if (wall)  // three neighbouring echoes: not small
+    {
+      put(p, hfr::ZoneClass::OBJECT, robot().radius_m + 0.45, PI / 4.0);
+      put(p, hfr::ZoneClass::OBJECT, robot().radius_m + 0.45, -PI / 4.0);
+    }
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), goal, p, 0.0);
+    EXPECT_EQ(out.vpf_case, VpfCase::HUMAN);
+    return out.terms.v_rep;
+  };
+  EXPECT_LT(v_rep(0.8, PI, false).x(), -0.1);                         // away from it
+  EXPECT_TRUE(v_rep(0.0, PI, false).isZero());                         // the paper's rule
+  EXPECT_TRUE(v_rep(0.8, 0.6, false).isZero());                        // a person ahead-left
+  EXPECT_TRUE(v_rep(0.8, PI, true).isZero());                          // a wall
+  EXPECT_LT(v_rep(0.8, -3.0 * PI / 4.0, false).x(), -0.1);           // behind-right
+  EXPECT_TRUE(v_rep(0.8, -PI / 2.0, false).isZero());                  // beside is not behind
+  VpfParams bad;
+  bad.field.obstacle_ahead_near_human_rad = -0.1;
+  ASSERT_EQ(bad.validate().size(), 1u);
+  EXPECT_EQ(bad.validate()[0].rfind("field.obstacle_ahead_near_human_rad", 0), 0u) << bad.validate()[0];
+}
+
 TEST(VpfController, SlideBandTurnsVsumAlongWhatTheGovernorWouldStopAt)
 {
   // A person close behind pushes the robot forward (the human case: obstacle
