@@ -614,7 +614,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   if (human.valid)
   {
     // A human in A0: human terms only, obstacle terms suppressed, even at the
-    // risk of touching the obstacle (the paper's extreme case).
+    // risk of touching the obstacle (the paper's extreme case; but see
+    // obstacleTermsNearHuman()).
     out.vpf_case = VpfCase::HUMAN;
     humanTerms(human, goal_local, perception, now_s, t);
   }

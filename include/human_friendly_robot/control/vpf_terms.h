@@ -35,18 +35,18 @@ struct FieldParams
   /// at it before the human case begins, and the side it picks is the one the
   /// human case keeps. 0 (the default) = V_roth only inside A0.
   double human_pass_range_m = 0.0;
-  /// Beyond the paper: in the human case the obstacle terms still act for
-  /// the nearest obstacle when it is small (at most compact_object.max_zones
-  /// neighbouring echo zones: a post, or a person the PIRs cannot see, not
-  /// a wall), within this angle of the heading, and every human in A0 is
-  /// behind the robot (beyond +-90 deg; a sonar axis at 90 deg is not) [rad],
-  /// in [0, pi]: getting away from someone
-  /// behind, the robot drove at full speed into a person standing ahead
-  /// whom fusion took for an object. 0 (the default): the paper's rule, no
-  /// obstacle terms while a human is in A0.
-  double obstacle_ahead_near_human_rad = 0.0;
   double human_pass_gain = 3.0;            ///< gain of that V_roth (eq. 10 form) [m^2/s]
   double human_pass_half_angle_rad = 0.6;  ///< "ahead" for human_pass_range_m [rad], in (0, pi/2]
+  /// Beyond the paper: in the human case the obstacle terms still act for
+  /// the nearest obstacle when it is small (at most compact_object.max_zones
+  /// neighbouring echo zones, not decided HUMAN: a post, or a person the
+  /// PIRs cannot see, not a wall), within this angle of the heading, and
+  /// every human in A0 is behind the robot (beyond +-90 deg; a sonar axis
+  /// at 90 deg is not) [rad], in [0, pi]: getting away from someone behind,
+  /// the robot drove at full speed into a person standing ahead whom fusion
+  /// took for an object. 0 (the default): the paper's rule, no obstacle
+  /// terms while a human is in A0.
+  double obstacle_ahead_near_human_rad = 0.0;
   /// obs_rad of eq. 8 and 10 [m]. The paper gives no value; g_rad's 0.4 m keeps
   /// the obstacle field as local as the goal's.
   double obstacle_decay_m = 0.4;
