@@ -13,6 +13,7 @@
 //     controller each pass (the replay's commands are checked against the run's).
 #include "human_friendly_robot/control/vpf_controller.h"
 #include "human_friendly_robot/pipeline/inprocess.h"
+#include "human_friendly_robot/sim/results.h"
 #include "human_friendly_robot/sim/scenario.h"
 
 #include <algorithm>
@@ -89,54 +90,40 @@ void addWalkers(hfr::Perception& p, const std::vector<hfr::SonarConfig>& sonars,
   }
 }
 
-/// Median, p99 and max of @p ns [ns], sorted in place.
-struct Stats
-{
-  long long median = 0, p99 = 0, max = 0;
-};
-
-Stats summarise(std::vector<long long>& ns)
-{
-  Stats s;
-  if (ns.empty()) return s;
-  std::sort(ns.begin(), ns.end());
-  s.median = ns[ns.size() / 2];
-  s.p99 = ns[static_cast<size_t>(static_cast<double>(ns.size() - 1) * 0.99)];
-  s.max = ns.back();
-  return s;
-}
-
 using Clock = std::chrono::steady_clock;
 
-long long elapsedNs(Clock::time_point start, Clock::time_point stop)
+double elapsedMs(Clock::time_point start, Clock::time_point stop)
 {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start).count();
+  return std::chrono::duration<double, std::milli>(stop - start).count();
 }
 
-/// One step() and the track() after it, each timed into @p step_ns and @p track_ns.
+/// One step() and the track() after it, each timed into @p step_ms and @p track_ms.
 hfr::control::VpfOutput timedStep(hfr::control::VpfController& controller, const hfr::control::RobotState& state,
                                   const std::optional<hfr::Vec2>& goal, const hfr::Perception& perception,
-                                  std::vector<long long>& step_ns, std::vector<long long>& track_ns)
+                                  std::vector<double>& step_ms, std::vector<double>& track_ms)
 {
   const auto start = Clock::now();
   const hfr::control::VpfOutput out = controller.step(state, goal, perception, perception.stamp_s);
   const auto mid = Clock::now();
   controller.track();
   const auto stop = Clock::now();
-  step_ns.push_back(elapsedNs(start, mid));
-  track_ns.push_back(elapsedNs(mid, stop));
+  step_ms.push_back(elapsedMs(start, mid));
+  track_ms.push_back(elapsedMs(mid, stop));
   return out;
 }
 
 /// @p target: print the verdict on the 2 us step target (which is for the
 /// controller as configured, not for the synthetic walkers' worst case).
-void print(const char* what, std::vector<long long>& step_ns, std::vector<long long>& track_ns, bool target)
+void print(const char* what, const std::vector<double>& step_ms, const std::vector<double>& track_ms, bool target)
 {
-  const Stats step = summarise(step_ns), track = summarise(track_ns);
-  std::printf("%s\n  step (frame -> command): median %lld ns, p99 %lld ns, max %lld ns\n"
-              "  track (after the command): median %lld ns, p99 %lld ns, max %lld ns\n",
-              what, step.median, step.p99, step.max, track.median, track.p99, track.max);
-  if (target) std::printf("target: step median <= 2000 ns -> %s\n", step.median <= 2000 ? "met" : "NOT met");
+  constexpr double NS_PER_MS = 1e6;
+  const hfr::sim::LatencyStats step = hfr::sim::latencyStats(step_ms), track = hfr::sim::latencyStats(track_ms);
+  std::printf("%s\n  step (frame -> command): median %.0f ns, p99 %.0f ns, max %.0f ns\n"
+              "  track (after the command): median %.0f ns, p99 %.0f ns, max %.0f ns\n",
+              what, NS_PER_MS * step.p50_ms, NS_PER_MS * step.p99_ms, NS_PER_MS * step.max_ms,
+              NS_PER_MS * track.p50_ms, NS_PER_MS * track.p99_ms, NS_PER_MS * track.max_ms);
+  if (target)
+    std::printf("target: step median <= 2000 ns -> %s\n", NS_PER_MS * step.p50_ms <= 2000.0 ? "met" : "NOT met");
 }
 
 /// One input of the controller: what the pipeline gave it for one frame, and the command it gave back.
@@ -166,17 +153,17 @@ int replay(const std::string& config_dir, const std::string& scenario_file, long
     std::fprintf(stderr, "bench_vpf: %s gave no frames\n", scenario_file.c_str());
     return 1;
   }
-  std::vector<long long> step_ns, track_ns;
-  step_ns.reserve(static_cast<size_t>(samples) + inputs.size());
-  track_ns.reserve(step_ns.capacity());
+  std::vector<double> step_ms, track_ms;
+  step_ms.reserve(static_cast<size_t>(samples) + inputs.size());
+  track_ms.reserve(step_ms.capacity());
   long mismatches = 0, dodging = 0;
   double checksum = 0.0;
-  for (bool first = true; step_ns.size() < static_cast<size_t>(samples); first = false)
+  for (bool first = true; step_ms.size() < static_cast<size_t>(samples); first = false)
   {
     hfr::control::VpfController controller(params.vpf, params.robot);
     for (const Input& in : inputs)
     {
-      const hfr::control::VpfOutput out = timedStep(controller, in.state, in.goal, in.perception, step_ns, track_ns);
+      const hfr::control::VpfOutput out = timedStep(controller, in.state, in.goal, in.perception, step_ms, track_ms);
       checksum += out.v_m_s + out.omega_rad_s;
       if (!first) continue;
       mismatches += out.v_m_s != in.v_m_s || out.omega_rad_s != in.omega_rad_s;
@@ -187,9 +174,9 @@ int replay(const std::string& config_dir, const std::string& scenario_file, long
   std::snprintf(what, sizeof(what),
                 "VpfController as %s/vpf.yaml configures it, the %zu frames of %s replayed (%zu steps, "
                 "prediction %s, dodging in %ld frames; commands differing from the run's: %ld; checksum %.3f):",
-                config_dir.c_str(), inputs.size(), scenario_file.c_str(), step_ns.size(),
+                config_dir.c_str(), inputs.size(), scenario_file.c_str(), step_ms.size(),
                 params.vpf.prediction.enabled ? "on" : "off", dodging, mismatches, checksum);
-  print(what, step_ns, track_ns, true);
+  print(what, step_ms, track_ms, true);
   return mismatches == 0 ? 0 : 1;
 }
 
@@ -230,9 +217,9 @@ int main(int argc, char** argv)
   std::vector<hfr::Perception> f = frames();
   const hfr::Vec2 goal(8.0, 3.0);
 
-  std::vector<long long> step_ns, track_ns;
-  step_ns.reserve(static_cast<size_t>(iterations));
-  track_ns.reserve(step_ns.capacity());
+  std::vector<double> step_ms, track_ms;
+  step_ms.reserve(static_cast<size_t>(iterations));
+  track_ms.reserve(step_ms.capacity());
   double checksum = 0.0;
   for (long i = 0; i < iterations; ++i)
   {
@@ -246,13 +233,13 @@ int main(int argc, char** argv)
     s.pose.y_m = 2.0;
     s.pose.yaw_rad = 0.3;
     s.v_m_s = 0.2;
-    const hfr::control::VpfOutput out = timedStep(controller, s, goal, p, step_ns, track_ns);
+    const hfr::control::VpfOutput out = timedStep(controller, s, goal, p, step_ms, track_ms);
     checksum += out.v_m_s + out.omega_rad_s;
   }
   char what[160];
   std::snprintf(what, sizeof(what), "VpfController (library defaults) over %ld iterations%s (checksum %.3f):",
                 iterations, walkers > 0 ? (", prediction on, " + std::to_string(walkers) + " walkers").c_str() : "",
                 checksum);
-  print(what, step_ns, track_ns, walkers == 0);
+  print(what, step_ms, track_ms, walkers == 0);
   return 0;
 }
