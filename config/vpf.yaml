@@ -63,6 +63,15 @@ vpf:
     # 2.01 %, 207, 221. For every obstacle ahead, small or not, the paper's
     # scenario lost 9-12 of 150 (docs/benchmark.md, "Nineteenth round").
     obstacle_ahead_near_human_rad: 0.8
+    # Repel from the nearest obstacle on the other side of a gap as well as
+    # from the nearest (90 deg or more apart): between two things the robot
+    # swung from one to the other and passed the second about as close as
+    # the first. The paper's scenario over 300 seeds 209 -> 233 (it failed
+    # 0.27-0.30 m past the two people once they had stopped); six suites
+    # 50 (38) -> 48 (37) human contacts, 1.99 -> 1.98 %; seeds 1-6 64 (49)
+    # -> 66 (49), 2.17 -> 2.17 %; 2.0 rad 229 of 300 (docs/benchmark.md,
+    # "Twentieth round").
+    opposite_obstacle_min_rad: 1.57
   limits:
     # Opt-in, beyond the paper: back away (up to this speed) from a person
     # walking at the robot instead of turning on the spot first (0 = forward only).

@@ -30,6 +30,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   f.get("human_pass_half_angle_rad", p.field.human_pass_half_angle_rad);
   f.get("human_pass_gain", p.field.human_pass_gain);
   f.get("obstacle_ahead_near_human_rad", p.field.obstacle_ahead_near_human_rad);
+  f.get("opposite_obstacle_min_rad", p.field.opposite_obstacle_min_rad);
   f.get("obstacle_decay_m", p.field.obstacle_decay_m);
   f.get("human_decay_m", p.field.human_decay_m);
   f.get("min_distance_m", p.field.min_distance_m);

@@ -147,9 +147,10 @@ VpfOutput VpfController::stop(VpfOutput out, NavStatus status, StopReason reason
 }
 
 void VpfController::findDetections(const Perception& perception, Detection& human, Detection& obstacle,
-                                   Detection& off_wall_human)
+                                   Detection& off_wall_human, Detection& opposite)
 {
   humans_.clear();
+  obstacles_.clear();
   const FieldParams& f = params_.field;
   // Neighbouring echoes at about the same range are one person, kept at the nearer echo.
   auto addHuman = [&](const Detection& d) {
@@ -181,7 +182,9 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
     }
     if (decision == ZoneClass::FREE) return;
     // OBJECT, UNKNOWN with an echo, and a human outside A0 are obstacles for eq. 11.
-    if (a1.contains(clearance, bearing_rad) && clearance < obstacle.clearance_m) obstacle = d;
+    if (!a1.contains(clearance, bearing_rad)) return;
+    if (clearance < obstacle.clearance_m) obstacle = d;
+    if (f.opposite_obstacle_min_rad > 0.0) obstacles_.push_back(d);
   };
 
   if (perception.zones.empty())
@@ -200,6 +203,10 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
   }
   std::sort(humans_.begin(), humans_.end(),
             [](const Detection& a, const Detection& b) { return a.clearance_m < b.clearance_m; });
+  for (const Detection& d : obstacles_)
+    if (std::fabs(angleDiff(d.bearing_rad, obstacle.bearing_rad)) >= f.opposite_obstacle_min_rad &&
+        d.clearance_m < opposite.clearance_m)
+      opposite = d;
 }
 
 void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception,
@@ -601,8 +608,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   goal_reached_ = false;
 
   // Eq. 11: which row applies.
-  Detection human, obstacle, off_wall_human;
-  findDetections(perception, human, obstacle, off_wall_human);
+  Detection human, obstacle, off_wall_human, opposite;
+  findDetections(perception, human, obstacle, off_wall_human, opposite);
   out.human_clearance_m = human.clearance_m;
   out.obstacle_clearance_m = obstacle.clearance_m;
   const FieldParams& f = params_.field;
@@ -634,6 +641,9 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
                                    f.rotation_side_memory_s);
     t.v_rep = out.gnron_scale * repulsiveVelocity(f.obstacle_gain, obstacle.clearance_m, obstacle.bearing_rad,
                                                   f.obstacle_decay_m, f.min_distance_m);  // V_rep, eq. 8
+    if (opposite.valid)  // the other side of the gap (field.opposite_obstacle_min_rad)
+      t.v_rep += out.gnron_scale * repulsiveVelocity(f.obstacle_gain, opposite.clearance_m, opposite.bearing_rad,
+                                                     f.obstacle_decay_m, f.min_distance_m);
     t.v_rot = out.gnron_scale * rotationalVelocity(f.rotation_gain, obstacle.clearance_m, obstacle.bearing_rad,
                                                    f.obstacle_decay_m, f.min_distance_m, side);  // V_rot, eq. 10
   }

@@ -33,6 +33,9 @@ std::vector<std::string> FieldParams::validate() const
   if (!(std::isfinite(obstacle_ahead_near_human_rad) && obstacle_ahead_near_human_rad >= 0.0 &&
         obstacle_ahead_near_human_rad <= PI))
     e.push_back("obstacle_ahead_near_human_rad must be in [0, pi]");
+  if (!(std::isfinite(opposite_obstacle_min_rad) && opposite_obstacle_min_rad >= 0.0 &&
+        opposite_obstacle_min_rad <= PI))
+    e.push_back("opposite_obstacle_min_rad must be in [0, pi]");
   if (!positiveFinite(min_distance_m)) e.push_back("min_distance_m must be > 0 m");
   if (!(std::isfinite(rotation_hysteresis) && rotation_hysteresis >= 0.0 && rotation_hysteresis < 1.0))
     e.push_back("rotation_hysteresis must be in [0, 1)");

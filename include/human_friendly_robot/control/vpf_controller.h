@@ -192,8 +192,10 @@ private:
   /// distinct humans in A0 (nearest first) when field.sum_human_terms.
   /// @p off_wall_human: the nearest human in A0 whose echo is not on a wall
   /// line (walls next to a person are decided HUMAN too), zones only.
+  /// @p opposite: the nearest obstacle in A1 on the other side of the nearest
+  /// one (field.opposite_obstacle_min_rad; invalid when that is 0).
   void findDetections(const Perception& perception, Detection& human, Detection& obstacle,
-                      Detection& off_wall_human);
+                      Detection& off_wall_human, Detection& opposite);
   int freerSide(const Perception& perception) const;
   /// The obstacle terms act in the human case too (FieldParams::obstacle_ahead_near_human_rad).
   bool obstacleTermsNearHuman(const Perception& perception, const Detection& human, const Detection& obstacle) const;
@@ -251,6 +253,7 @@ private:
   bool has_walker_override_ = false;
 
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
+  std::vector<Detection> obstacles_;  ///< every obstacle in A1 (scratch, field.opposite_obstacle_min_rad)
   Perception no_humans_;           ///< perception with HUMAN turned into OBJECT (human_priority false)
   Perception mirrored_;            ///< perception turned by pi (reverse caps)
   Perception still_people_;        ///< perception with still people as nearer obstacles

@@ -47,6 +47,15 @@ struct FieldParams
   /// took for an object. 0 (the default): the paper's rule, no obstacle
   /// terms while a human is in A0.
   double obstacle_ahead_near_human_rad = 0.0;
+  /// Beyond the paper: wherever the obstacle terms act, V_rep (eq. 8) also
+  /// repels from the nearest obstacle (in A1) whose bearing is at least this
+  /// far from the nearest one's [rad], in [0, pi]: something on the other
+  /// side of the gap the robot drives through. With the nearest alone the
+  /// robot swings from one side to the other and passes the second at the
+  /// first's distance (the paper's scenario, between the two people once
+  /// they have stopped). 0 (the default): the paper's eq. 11, the nearest
+  /// obstacle only. V_rot turns round the nearest alone either way.
+  double opposite_obstacle_min_rad = 0.0;
   /// obs_rad of eq. 8 and 10 [m]. The paper gives no value; g_rad's 0.4 m keeps
   /// the obstacle field as local as the goal's.
   double obstacle_decay_m = 0.4;

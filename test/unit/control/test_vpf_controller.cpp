@@ -904,6 +904,38 @@ TEST(VpfController, SomethingSmallAheadKeepsItsObstacleTermsWhileThePeopleAreBeh
   EXPECT_EQ(bad.validate()[0].rfind("field.obstacle_ahead_near_human_rad", 0), 0u) << bad.validate()[0];
 }
 
+TEST(VpfController, OppositeObstacleRepelsFromBothSidesOfAGap)
+{
+  // Things on the robot's left and right (OBSTACLE case), the goal ahead.
+  auto v_rep = [&](double min_rad, double left_m, double right_m, double right_bearing_rad) {
+    VpfParams params;
+    params.field.opposite_obstacle_min_rad = min_rad;
+    VpfController c(params, robot());
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::OBJECT, robot().radius_m + left_m, PI / 2.0);
+    put(p, hfr::ZoneClass::OBJECT, robot().radius_m + right_m, right_bearing_rad);
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 0.0);
+    EXPECT_EQ(out.vpf_case, VpfCase::OBSTACLE);
+    return out.terms.v_rep;
+  };
+  const double gain = FieldParams().obstacle_gain, decay = FieldParams().obstacle_decay_m,
+               min_m = FieldParams().min_distance_m;
+  // The paper's rule: away from the nearest (left) alone.
+  EXPECT_NEAR(v_rep(0.0, 0.3, 0.4, -PI / 2.0).y(), -hfr::control::repulsiveSpeed(gain, 0.3, decay, min_m), EQ_TOL);
+  // Both sides: the nearer still wins, by the difference.
+  EXPECT_NEAR(v_rep(PI / 2.0, 0.3, 0.4, -PI / 2.0).y(),
+              -hfr::control::repulsiveSpeed(gain, 0.3, decay, min_m) +
+                  hfr::control::repulsiveSpeed(gain, 0.4, decay, min_m),
+              EQ_TOL);
+  EXPECT_NEAR(v_rep(PI / 2.0, 0.3, 0.3, -PI / 2.0).norm(), 0.0, EQ_TOL);  // midway: no push
+  // A neighbouring zone's echo is the same side (a wall), not the other one.
+  EXPECT_TRUE(v_rep(PI / 2.0, 0.3, 0.4, PI / 4.0).isApprox(v_rep(0.0, 0.3, 0.4, PI / 4.0)));
+  VpfParams bad;
+  bad.field.opposite_obstacle_min_rad = 4.0;
+  ASSERT_EQ(bad.validate().size(), 1u);
+  EXPECT_EQ(bad.validate()[0].rfind("field.opposite_obstacle_min_rad", 0), 0u) << bad.validate()[0];
+}
+
 TEST(VpfController, SlideBandTurnsVsumAlongWhatTheGovernorWouldStopAt)
 {
   // A person close behind pushes the robot forward (the human case: obstacle
