@@ -60,7 +60,9 @@ struct VpfTerms
 {
   /// V_a, eq. 7 (zero while escaping; cut toward humans by governor.shape_attraction)
   Vec2 v_a = Vec2::Zero();
-  Vec2 v_rep = Vec2::Zero();        ///< V_rep, eq. 8 (after GNRON scaling)
+  /// V_rep, eq. 8 (after GNRON scaling; also from the other side of a gap with
+  /// field.opposite_obstacle_min_rad)
+  Vec2 v_rep = Vec2::Zero();
   Vec2 v_rep_human = Vec2::Zero();  ///< V_rephuman, eq. 9 (summed over distinct people with field.sum_human_terms)
   Vec2 v_rot = Vec2::Zero();        ///< V_rot, eq. 10 (after GNRON scaling)
   Vec2 v_rot_human = Vec2::Zero();  ///< V_roth, eq. 10 for the human (also outside A0: FieldParams::human_pass_range_m)
