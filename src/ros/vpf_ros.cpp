@@ -168,15 +168,23 @@ void VpfRos::onZones(const human_friendly_robot::HumanZonesConstPtr& msg)
     // steady stale timer.
     const control::VpfOutput out = controller_->step(state, goal_odom_, fromMsg(*msg), msg->header.stamp.toSec());
     ++steps_;
-    outgoing = makeMessages(out, goal_problem_, markers);
+    outgoing = makeMessages(out, goal_problem_);
   }
   send(outgoing);
-  // The walker tracker's fits after the command, off the frame -> command path.
-  std::lock_guard<std::mutex> lock(mutex_);
-  const auto start = std::chrono::steady_clock::now();
-  if (!controller_->track()) return;  // a refused step leaves nothing to track
-  track_last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  track_max_ms_ = std::max(track_max_ms_, track_last_ms_);
+  // The walker tracker's fits after the command, off the frame -> command
+  // path; the markers after them, so that the walkers drawn include this frame.
+  visualization_msgs::MarkerArrayConstPtr array;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto start = std::chrono::steady_clock::now();
+    if (controller_->track())  // a refused step leaves nothing to track
+    {
+      track_last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      track_max_ms_ = std::max(track_max_ms_, track_last_ms_);
+    }
+    if (markers) array = makeMarkers(msg->header.stamp);
+  }
+  if (array) markers_pub_.publish(array);
 }
 
 void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
@@ -202,14 +210,14 @@ void VpfRos::onStaleCheck(const ros::SteadyTimerEvent&)
       if (steps_ == 0)
         outgoing.status = makeStatus(out, text);
       else
-        outgoing = makeMessages(out, text, false);
+        outgoing = makeMessages(out, text);
     }
   }
   send(outgoing);
   updater_.update();  // here, not per step: it locks mutex_ (diagnose) and publishes
 }
 
-VpfRos::Outgoing VpfRos::makeMessages(const control::VpfOutput& out, const std::string& message, bool markers)
+VpfRos::Outgoing VpfRos::makeMessages(const control::VpfOutput& out, const std::string& message)
 {
   last_ = out;
   if (out.dodging) ++frames_dodged_;
@@ -219,28 +227,28 @@ VpfRos::Outgoing VpfRos::makeMessages(const control::VpfOutput& out, const std::
   cmd->angular.z = out.omega_rad_s;
   o.cmd = cmd;
   o.status = makeStatus(out, message);
-  if (markers)
-  {
-    std_msgs::Header header;
-    header.stamp = ros::Time::now();
-    header.frame_id = robot_.base_frame;
-    auto array = boost::make_shared<visualization_msgs::MarkerArray>();
-    vpfMarkers(out.terms, header, *array);
-    if (controller_->predicting())
-    {
-      header.frame_id = robot_.odom_frame;
-      walkerMarkers(controller_->walkers(), controller_->params().prediction.body_radius_m, header, *array);
-    }
-    o.markers = array;
-  }
   return o;
+}
+
+visualization_msgs::MarkerArrayConstPtr VpfRos::makeMarkers(const ros::Time& stamp) const
+{
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = robot_.base_frame;
+  auto array = boost::make_shared<visualization_msgs::MarkerArray>();
+  vpfMarkers(last_.terms, header, *array);
+  if (controller_->predicting())
+  {
+    header.frame_id = robot_.odom_frame;
+    walkerMarkers(controller_->walkers(), controller_->params().prediction.body_radius_m, header, *array);
+  }
+  return array;
 }
 
 void VpfRos::send(const Outgoing& o)
 {
   if (o.cmd) cmd_pub_.publish(o.cmd);
   if (o.status) status_pub_.publish(o.status);
-  if (o.markers) markers_pub_.publish(o.markers);
 }
 
 human_friendly_robot::NavigationStatusConstPtr VpfRos::makeStatus(const control::VpfOutput& out,

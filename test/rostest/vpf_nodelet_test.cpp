@@ -260,6 +260,39 @@ TEST_F(VpfNodelet, TrackedWalkersAreDrawnInOdomAndReportedInDiagnostics)
   EXPECT_TRUE(walker) << "no walker marker in odom ahead of the robot";
 }
 
+TEST_F(VpfNodelet, TheMarkersOfAFrameDrawItsWalkers)
+{
+  // The tracker takes a frame's echoes after its command; the markers must
+  // come after that, not show the frame before (no walker, on a first echo).
+  std::map<ros::Time, visualization_msgs::MarkerArrayConstPtr> by_stamp;
+  ros::Subscriber marker_sub = nh_.subscribe<visualization_msgs::MarkerArray>(
+      "visualization", 50, [&](const visualization_msgs::MarkerArrayConstPtr& m) {
+        if (!m->markers.empty()) by_stamp[m->markers.front().header.stamp] = m;
+      });
+  ASSERT_TRUE(waitFor([&] { return marker_sub.getNumPublishers() > 0; }, 10.0));
+  sendGoal("odom", 3.0, 0.0);
+  cycle(20);  // nobody: earlier tests' tracks coast out
+  ros::Time stamp;
+  cycle(1, [&](HumanZones& z) {
+    z.zones[0].decision = ZoneState::HUMAN;
+    z.zones[0].range_m = 2.0f;
+    z.zones[0].bearing_rad = 0.0f;
+    stamp = z.header.stamp;
+  });
+  ASSERT_TRUE(waitFor([&] { return by_stamp.count(stamp) > 0; }, 3.0)) << "no markers stamped with the frame";
+  int walkers = 0;
+  for (const visualization_msgs::Marker& m : by_stamp[stamp]->markers)
+    if (m.ns == "walkers" && m.action == visualization_msgs::Marker::ADD &&
+        m.type == visualization_msgs::Marker::CYLINDER)
+    {
+      ++walkers;
+      // The body's centre behind the echo (PredictionParams::body_radius_m 0.25).
+      EXPECT_NEAR(m.pose.position.x, 2.25, 1e-3);
+      EXPECT_NEAR(m.pose.position.y, 0.0, 1e-3);
+    }
+  EXPECT_EQ(walkers, 1);
+}
+
 }  // namespace
 
 int main(int argc, char** argv)

@@ -53,7 +53,6 @@ private:
   {
     geometry_msgs::TwistConstPtr cmd;
     human_friendly_robot::NavigationStatusConstPtr status;
-    visualization_msgs::MarkerArrayConstPtr markers;
   };
 
   void onGoal(const geometry_msgs::PoseStampedConstPtr& msg);
@@ -63,7 +62,9 @@ private:
   // The helpers below run with mutex_ held.
   human_friendly_robot::NavigationStatusConstPtr acceptGoal(const geometry_msgs::PoseStamped& msg);
   human_friendly_robot::NavigationStatusConstPtr goalStatus() const;
-  Outgoing makeMessages(const control::VpfOutput& out, const std::string& message, bool markers);
+  Outgoing makeMessages(const control::VpfOutput& out, const std::string& message);
+  /// The last step's terms (base_link) and the walker tracks (odom) at @p stamp.
+  visualization_msgs::MarkerArrayConstPtr makeMarkers(const ros::Time& stamp) const;
   human_friendly_robot::NavigationStatusConstPtr makeStatus(const control::VpfOutput& out,
                                                             const std::string& message) const;
   void send(const Outgoing& outgoing);
