@@ -172,6 +172,17 @@ vpf:
     # person's next pass (docs/benchmark.md, "Sixteenth round",
     # "Eighteenth round").
     enabled: true
+    # A person's track that was believed for 1 s and stops fitting keeps only
+    # its last 1 s of ranges: they turned or stopped, and the 3 s fit kept
+    # the walk before. Twelve suites: human contacts 114 (86 runs) -> 100
+    # (84), obstacle contacts 6 -> 4, time within 0.45 m 2.08 -> 1.94 %
+    # (six suites 1.98 -> 1.88 %, seeds 1-6 2.17 -> 2.00 %); over 300 seeds
+    # the paper's scenario 233 -> 226, crossing 300 -> 298. Restarting
+    # every track that stops fitting, walls' too: 104 (82), 1.96 %, but the
+    # paper's 204; those believed at all (restart_believed_s 0): the paper's
+    # 216 (docs/benchmark.md, "Twenty-first round").
+    restart_keep_s: 1.0
+    restart_believed_s: 1.0
     min_clearance_m: 0.5
     horizon_s: 4.0
     dodge_range_m: 0.8

@@ -129,6 +129,8 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("range_sigma_m", q.range_sigma_m);
   w.get("max_fit_rms_m", q.max_fit_rms_m);
   w.get("fit_trim_sigma", q.fit_trim_sigma);
+  w.get("restart_keep_s", q.restart_keep_s);
+  w.get("restart_believed_s", q.restart_believed_s);
   w.get("min_walker_speed_m_s", q.min_walker_speed_m_s);
   w.get("dodge_range_m", q.dodge_range_m);
   w.get("horizon_s", q.horizon_s);

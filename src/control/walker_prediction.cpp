@@ -42,6 +42,10 @@ std::vector<std::string> PredictionParams::validate() const
   if (!positiveFinite(range_sigma_m)) e.push_back("range_sigma_m must be > 0 m");
   if (!positiveFinite(max_fit_rms_m)) e.push_back("max_fit_rms_m must be > 0 m");
   if (!(std::isfinite(fit_trim_sigma) && fit_trim_sigma >= 0.0)) e.push_back("fit_trim_sigma must be >= 0");
+  if (!(std::isfinite(restart_keep_s) && restart_keep_s >= 0.0 && restart_keep_s <= fit_window_s))
+    e.push_back("restart_keep_s must be in [0, fit_window_s]");
+  if (!(std::isfinite(restart_believed_s) && restart_believed_s >= 0.0))
+    e.push_back("restart_believed_s must be >= 0 s");
   if (!(std::isfinite(body_radius_m) && body_radius_m >= 0.0)) e.push_back("body_radius_m must be >= 0 m");
   if (!(std::isfinite(min_walker_speed_m_s) && min_walker_speed_m_s >= 0.0))
     e.push_back("min_walker_speed_m_s must be >= 0 m/s");
@@ -186,7 +190,11 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
     h.erase(h.begin(), std::find_if(h.begin(), h.end() - 1, [&](const std::pair<double, Echo>& m) {
               return now_s - m.first <= params_.fit_window_s;
             }));
-    if (params_.fit_window_s > 0.0) refit(tr, h, now_s);
+    if (params_.fit_window_s > 0.0)
+    {
+      refit(tr, h, now_s);
+      if (params_.restart_keep_s > 0.0) restartAfterTurn(tr, h, now_s);
+    }
   }
 
   // Unseen tracks coast on their velocity until coast_s; new echoes start tracks.
@@ -341,6 +349,28 @@ double WalkerTracker::descend(const std::vector<std::pair<double, Echo>>& histor
     if (converged) break;
   }
   return cost;
+}
+
+void WalkerTracker::restartAfterTurn(WalkerTrack& track, std::vector<std::pair<double, Echo>>& history,
+                                     double now_s) const
+{
+  // At least this much of the window to drop: a track that keeps missing
+  // is cut every so often, not on every frame.
+  constexpr double MIN_DROP_S = 0.5;
+  if (confident(track))
+  {
+    if (!(track.believed_since_s < INF)) track.believed_since_s = now_s;
+    track.was_believed = track.was_believed || now_s - track.believed_since_s >= params_.restart_believed_s;
+    return;
+  }
+  track.believed_since_s = INF;
+  if (!track.was_believed || track.fit_rms_m <= params_.max_fit_rms_m ||
+      now_s - history.front().first <= params_.restart_keep_s + MIN_DROP_S)
+    return;
+  history.erase(history.begin(), std::find_if(history.begin(), history.end() - 1, [&](const auto& m) {
+                  return now_s - m.first <= params_.restart_keep_s;
+                }));
+  refit(track, history, now_s);
 }
 
 void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history,

@@ -19,5 +19,5 @@ min_passed:
   pir_miss: 60
   sensor_dropout: 60
   standing_person: 47     # 48 with the tracker before the command; of 20: 0 before vpf/compact_object (a person who never moved is an object to sonar and PIR), 15 before limits/turn_away_from_human, 16 before governor/human_half_angle_rad; the failures pass at 0.05-0.29 m (the check asks 0.30 m)
-  two_humans_one_wall: 47 # the paper's scenario; 45 before field/opposite_obstacle_min_rad (233 / 209 of 300), 49 with the tracker before the command (106 / 108 of 150); of 20: 18 with vpf/prediction, 17 with limits/turn_away_from_human, 16 before governor/human_half_angle_rad, 15 before governor/slide_band_m, 14 before vpf/compact_object; the failures are at 0.15-0.30 m (the check asks 0.30 m)
+  two_humans_one_wall: 47 # the paper's scenario; 48 with prediction/restart_keep_s (226 of 300), 45 before field/opposite_obstacle_min_rad (233 / 209 of 300), 49 with the tracker before the command (106 / 108 of 150); of 20: 18 with vpf/prediction, 17 with limits/turn_away_from_human, 16 before governor/human_half_angle_rad, 15 before governor/slide_band_m, 14 before vpf/compact_object; the failures are at 0.15-0.30 m (the check asks 0.30 m)
   u_trap: 59              # of 20: 7 when the escape followed each frame's nearest echo (round the room), 20 before governor/slide_band_m (seed 17 touches the wall)

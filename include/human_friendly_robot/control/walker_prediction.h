@@ -75,6 +75,16 @@ struct PredictionParams
   /// more than 1 m from everyone, but dropping those changes no count
   /// (docs/benchmark.md, "Fourteenth round", "Sixteenth round").
   bool arrived_only = false;
+  /// > 0: when a track that was believed for restart_believed_s without a
+  /// break stops fitting, its ranges older than this are dropped [s], in
+  /// [0, fit_window_s]: the person turned or stopped, and the window's fit
+  /// at constant velocity, robust as it is, can keep the walk before the
+  /// turn and take the echoes after it for outliers. 0: the window as it is.
+  double restart_keep_s = 0.0;
+  /// A track believed this long without a break is a person's [s], >= 0:
+  /// wall echoes sliding as the robot moves are believed at times too, but
+  /// briefly, and restarting them revived them as walkers.
+  double restart_believed_s = 1.0;
   /// A person's body is taken as a disc this wide behind their nearest echo
   /// [m], >= 0: its centre moves as they walk, the echo also as the robot
   /// moves round them.
@@ -116,6 +126,10 @@ struct WalkerTrack
   /// (hfr_run --walker-truth=future); beyond its end, at its last point.
   /// Empty: constant velocity, as the tracker predicts.
   std::vector<Vec2> path_m = {};
+  /// Since when it has been believed without a break [s]; +inf while it is not.
+  double believed_since_s = std::numeric_limits<double>::infinity();
+  /// It was believed for PredictionParams::restart_believed_s without a break.
+  bool was_believed = false;
 };
 
 class WalkerTracker
@@ -189,6 +203,10 @@ private:
   /// Levenberg-Marquardt on fitCost() from (@p p_m, @p v_m_s), left at the
   /// best found; returns its cost.
   double descend(const std::vector<std::pair<double, Echo>>& history, double now_s, Vec2& p_m, Vec2& v_m_s) const;
+  /// After refit(): keeps @p track's belief record and, when a track that
+  /// was believed stops fitting, drops @p history but for its last
+  /// restart_keep_s and refits it.
+  void restartAfterTurn(WalkerTrack& track, std::vector<std::pair<double, Echo>>& history, double now_s) const;
   /// Refits @p track to @p history (fit_window_s).
   void refit(WalkerTrack& track, const std::vector<std::pair<double, Echo>>& history, double now_s) const;
 

@@ -35,7 +35,8 @@ vpf:
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3}
   prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7,
-               arrived_only: true, fit_min_s: 0.7, max_fit_rms_m: 0.05, fit_trim_sigma: 3.5, dodge_range_m: 0.9}
+               arrived_only: true, fit_min_s: 0.7, max_fit_rms_m: 0.05, fit_trim_sigma: 3.5, dodge_range_m: 0.9,
+               restart_keep_s: 1.2, restart_believed_s: 0.8}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -73,6 +74,8 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.prediction.max_fit_rms_m, 0.05, EQ_TOL);
   EXPECT_NEAR(p.prediction.fit_trim_sigma, 3.5, EQ_TOL);
   EXPECT_NEAR(p.prediction.dodge_range_m, 0.9, EQ_TOL);
+  EXPECT_NEAR(p.prediction.restart_keep_s, 1.2, EQ_TOL);
+  EXPECT_NEAR(p.prediction.restart_believed_s, 0.8, EQ_TOL);
   EXPECT_NEAR(p.prediction.range_sigma_m, 0.03, EQ_TOL);  // default kept
   EXPECT_NEAR(p.prediction.gate_m, 0.6, EQ_TOL);  // default kept
 }

@@ -53,12 +53,16 @@ TEST(PredictionParams, TheFitsValuesAreChecked)
   p.range_sigma_m = 0.0;
   p.max_fit_rms_m = std::nan("");
   p.fit_trim_sigma = -1.0;
+  p.restart_keep_s = 3.5;  // longer than the window
+  p.restart_believed_s = -1.0;
   const std::vector<std::string> e = p.validate();
-  ASSERT_EQ(e.size(), 4u);
+  ASSERT_EQ(e.size(), 6u);
   EXPECT_EQ(e[0], "fit_min_s must be in [0, fit_window_s]");
   EXPECT_EQ(e[1], "range_sigma_m must be > 0 m");
   EXPECT_EQ(e[2], "max_fit_rms_m must be > 0 m");
   EXPECT_EQ(e[3], "fit_trim_sigma must be >= 0");
+  EXPECT_EQ(e[4], "restart_keep_s must be in [0, fit_window_s]");
+  EXPECT_EQ(e[5], "restart_believed_s must be >= 0 s");
 }
 
 TEST(WalkerTracker, LearnsAWalkersVelocityFromPointEchoes)
@@ -297,6 +301,38 @@ TEST(WalkerTracker, AnEchoOfSomethingElseLeavesTheTrack)
   EXPECT_LT((w.velocity_m_s - velocity).norm(), 0.05) << w.velocity_m_s.transpose();
   EXPECT_LT((w.position_m - (start + end_s * velocity)).norm(), 0.05) << w.position_m.transpose();
   EXPECT_LT(w.fit_rms_m, 0.01);
+}
+
+TEST(WalkerTracker, AfterATurnABelievedTrackRestartsFromItsLastEchoes)
+{
+  // Someone walks across 1.5 m ahead at 0.6 m/s for 3 s, then turns back.
+  // 1.5 s later the 3 s fit, across both walks, makes them stand (and is
+  // not believed); with restart_keep_s the track dropped the ranges before
+  // its last 1 s when it stopped fitting and walks the new way, at 0.42 m/s
+  // (that 1 s began before the turn).
+  const double turn_s = 3.0, end_s = 4.5;
+  auto centre = [&](int, double t) {
+    return Vec2(1.5, -0.9 + 0.6 * std::min(t, turn_s) - 0.6 * std::max(0.0, t - turn_s));
+  };
+  const Vec2 back(0.0, -1.0);
+  auto track = [&](double restart_keep_s, double restart_believed_s) {
+    PredictionParams params;
+    params.restart_keep_s = restart_keep_s;
+    params.restart_believed_s = restart_believed_s;
+    const WalkerTracker tracker = follow(params, centre, end_s);
+    EXPECT_EQ(tracker.tracks().size(), 1u);
+    const WalkerTrack w = tracker.tracks().empty() ? WalkerTrack{} : tracker.tracks()[0];
+    return std::make_pair(tracker.confident(w) && w.velocity_m_s.dot(back) > 0.3, w);
+  };
+  const auto [kept, w_kept] = track(0.0, 1.0);
+  EXPECT_FALSE(kept) << w_kept.velocity_m_s.transpose() << ", rms " << w_kept.fit_rms_m;
+  const auto [restarted, w] = track(1.0, 1.0);
+  EXPECT_TRUE(restarted) << w.velocity_m_s.transpose() << ", rms " << w.fit_rms_m;
+  EXPECT_TRUE(w.was_believed);
+  // Believed for less than restart_believed_s (here: never long enough), it is not restarted.
+  const auto [brief, w_brief] = track(1.0, 10.0);
+  EXPECT_FALSE(brief) << w_brief.velocity_m_s.transpose() << ", rms " << w_brief.fit_rms_m;
+  EXPECT_FALSE(w_brief.was_believed);
 }
 
 TEST(WalkerTracker, DropsUnseenTracksAndClearsWhenTimeGoesBack)
