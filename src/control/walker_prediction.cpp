@@ -60,6 +60,13 @@ std::vector<std::string> PredictionParams::validate() const
   return e;
 }
 
+void WalkerTracker::dropOlderThan(std::vector<std::pair<double, Echo>>& history, double now_s, double keep_s)
+{
+  history.erase(history.begin(), std::find_if(history.begin(), history.end() - 1, [&](const auto& m) {
+                  return now_s - m.first <= keep_s;
+                }));
+}
+
 Vec2 WalkerTracker::nearestOn(const Echo& e, const Vec2& q)
 {
   if (!(e.half_rad > 0.0)) return e.point_m;
@@ -187,9 +194,7 @@ void WalkerTracker::update(const Pose2& pose, const Perception& perception, doub
     echo_used_[be] = 1;
     std::vector<std::pair<double, Echo>>& h = history_[bt];
     h.emplace_back(now_s, echoes_[be]);
-    h.erase(h.begin(), std::find_if(h.begin(), h.end() - 1, [&](const std::pair<double, Echo>& m) {
-              return now_s - m.first <= params_.fit_window_s;
-            }));
+    dropOlderThan(h, now_s, params_.fit_window_s);
     if (params_.fit_window_s > 0.0)
     {
       refit(tr, h, now_s);
@@ -364,12 +369,9 @@ void WalkerTracker::restartAfterTurn(WalkerTrack& track, std::vector<std::pair<d
     return;
   }
   track.believed_since_s = INF;
-  if (!track.was_believed || track.fit_rms_m <= params_.max_fit_rms_m ||
-      now_s - history.front().first <= params_.restart_keep_s + MIN_DROP_S)
-    return;
-  history.erase(history.begin(), std::find_if(history.begin(), history.end() - 1, [&](const auto& m) {
-                  return now_s - m.first <= params_.restart_keep_s;
-                }));
+  // Not believed after having been (so old enough): its fit misses.
+  if (!track.was_believed || now_s - history.front().first <= params_.restart_keep_s + MIN_DROP_S) return;
+  dropOlderThan(history, now_s, params_.restart_keep_s);
   refit(track, history, now_s);
 }
 

@@ -186,6 +186,8 @@ private:
   bool makeEcho(const Pose2& pose, const ZoneReport& z, Echo& e) const;
   /// The range the sonar of @p e measures of a body centred at @p q [m], and its gradient.
   double modelRange(const Echo& e, const Vec2& q, Vec2* grad) const;
+  /// Drops the echoes of @p history older than @p keep_s before @p now_s, never the last one.
+  static void dropOlderThan(std::vector<std::pair<double, Echo>>& history, double now_s, double keep_s);
   /// The point of @p e nearest to @p q.
   static Vec2 nearestOn(const Echo& e, const Vec2& q);
   /// Smallest distance from the arc of the last of @p history, moved by
