@@ -150,6 +150,18 @@ vpf:
     # 3.85 / 3.98 % -> 3.21 / 3.43 %, success 0.990 / 0.984 -> 0.990 / 0.986
     # (docs/benchmark.md, "Sixth round").
     margin_m: 0.25
+    # A small echo on a side sonar's axis is 0.15 m nearer too: the robot
+    # drove past people standing beside it (objects to sonar and PIR) at
+    # 0.4 m, a quarter of its time near people. A still person gets its own
+    # still_person_margin_m only, not this on top. Time within 0.45 m lower
+    # on 16 of 18 suites: 1.88 -> 1.76 % (seeds 2024, 99, 7, 11, 2025,
+    # 31337), 2.00 -> 1.92 % (1-6), 2.40 -> 2.24 % (101-106, not tuned on);
+    # human contacts 45 + 55 + 76 -> 41 + 53 + 79; over 300 seeds the
+    # paper's scenario 226 -> 224, standing_person 222 -> 215. With 0.25 /
+    # 0.2 standing_person passes 36 / 45 of 100 (75), with both margins on
+    # a still person the paper's 46 (77): pushed off its line toward the
+    # other person (docs/benchmark.md, "Twenty-second round").
+    side_margin_m: 0.15
   prediction:
     # Beyond the paper (control::PredictionParams): track the HUMAN echoes
     # in odom and, when the command would come within min_clearance_m of

@@ -109,6 +109,8 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   c.get("margin_m", p.compact_object.margin_m);
   c.get("max_zones", p.compact_object.max_zones);
   c.get("half_angle_rad", p.compact_object.half_angle_rad);
+  c.get("side_margin_m", p.compact_object.side_margin_m);
+  c.get("side_half_angle_rad", p.compact_object.side_half_angle_rad);
   c.get("range_step_m", p.compact_object.range_step_m);
   c.finish();
 

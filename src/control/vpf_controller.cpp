@@ -446,23 +446,28 @@ int VpfController::clusterSize(const Perception& perception, std::size_t i) cons
 const Perception& VpfController::compactObjectsNearer(const Perception& perception, double now_s)
 {
   const CompactObjectParams& c = params_.compact_object;
-  if (!(c.margin_m > 0.0) || now_s < escape_until_s_) return perception;
+  if (!(c.margin_m > 0.0 || c.side_margin_m > 0.0) || now_s < escape_until_s_) return perception;
   for (const ZoneReport& z : perception.zones)
     if (z.decision == ZoneClass::HUMAN) return perception;  // the human terms take over
-  // A still person is an OBJECT here by now (stillPeopleAsObstacles) and, when
-  // small, gets this margin on top of still_person_margin_m: measured so
-  // (docs/benchmark.md, "Sixth round").
-  bool copied = false;  // most frames have no small thing ahead: no copy then
+  bool copied = false;  // most frames have no small thing near: no copy then
   for (std::size_t i = 0; i < perception.zones.size(); ++i)
   {
     const ZoneReport& z = perception.zones[i];
-    if (!(z.range_m < INF) || z.decision == ZoneClass::FREE || std::fabs(wrapAngle(z.bearing_rad)) > c.half_angle_rad ||
+    const double off_rad = std::fabs(wrapAngle(z.bearing_rad));
+    const double margin =
+        off_rad <= c.half_angle_rad ? c.margin_m : (off_rad <= c.side_half_angle_rad ? c.side_margin_m : 0.0);
+    // A still person is an OBJECT here by now (stillPeopleAsObstacles) with a
+    // margin of its own: both together left two still people, one each side,
+    // at no clearance, and the fields' 1 / d between them threw the robot
+    // from one to the other (the paper's scenario, docs/benchmark.md,
+    // "Twenty-second round").
+    if (!(margin > 0.0) || !(z.range_m < INF) || z.decision == ZoneClass::FREE || z.still_person ||
         clusterSize(perception, i) > c.max_zones)
       continue;
     if (!copied) compact_ = perception;  // reuses the capacity of the previous copy
     copied = true;
     ZoneReport& nearer = compact_.zones[i];
-    nearer.range_m = std::max(z.range_m - c.margin_m, 0.0);
+    nearer.range_m = std::max(z.range_m - margin, 0.0);
     Nearest& obstacle = compact_.nearest_obstacle;
     if (!obstacle.valid || nearer.range_m < obstacle.range_m) obstacle = Nearest{true, nearer.range_m, z.bearing_rad};
   }

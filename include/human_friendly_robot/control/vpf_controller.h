@@ -180,7 +180,8 @@ private:
   /// nearer (itself when there is none); nearest human and obstacle follow.
   const Perception& stillPeopleAsObstacles(const Perception& perception);
   /// @p perception with every small non-HUMAN echo ahead compact_object.margin_m
-  /// nearer while no zone is HUMAN and no escape runs (itself otherwise).
+  /// and beside side_margin_m nearer (a still person's not: it has its own)
+  /// while no zone is HUMAN and no escape runs (itself otherwise).
   const Perception& compactObjectsNearer(const Perception& perception, double now_s);
   /// Echo zones in the run of neighbouring echo zones that holds zone @p i
   /// (ranges stepping by at most compact_object.range_step_m), counted up to max_zones + 1.

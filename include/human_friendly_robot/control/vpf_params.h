@@ -44,6 +44,11 @@ struct CompactObjectParams
   double margin_m = 0.0;          ///< how much nearer [m], >= 0; 0 = off
   int max_zones = 2;              ///< largest cluster that counts as small, >= 1
   double half_angle_rad = 0.8;    ///< "ahead": |echo bearing| <= this [rad], in (0, pi]
+  /// How much nearer a small echo beside is [m], >= 0; 0 = off. Smaller than
+  /// margin_m: pushed from the side as hard as from ahead, the robot swerved
+  /// into whoever stood or walked on its other side.
+  double side_margin_m = 0.0;
+  double side_half_angle_rad = 1.6;  ///< "beside": half_angle_rad < |echo bearing| <= this [rad], in [half_angle_rad, pi]
   double range_step_m = 0.6;      ///< neighbouring echoes further apart than this [m] are separate things, > 0
 
   /// Every problem with the values; empty when valid.
@@ -59,7 +64,7 @@ struct VpfParams
   GovernorParams governor;      ///< speed and separation (beyond the paper)
   StuckParams stuck;            ///< stuck / oscillation detection and escape (beyond the paper)
   GnronParams gnron;            ///< repulsion scaled down near the goal (beyond the paper)
-  CompactObjectParams compact_object;  ///< a wider berth from small things ahead (beyond the paper)
+  CompactObjectParams compact_object;  ///< a wider berth from small things ahead and beside (beyond the paper)
   PredictionParams prediction;  ///< walkers' paths predicted, commands kept clear of them (beyond the paper)
   /// The paper's human priority. false is the benchmark baseline "VPF without
   /// human priority": every zone decided HUMAN is treated as OBJECT, so there

@@ -850,6 +850,35 @@ TEST(VpfController, ASmallThingAheadGetsAWiderBerthWhileNoPersonIsSeen)
               clearance, EQ_TOL);  // beside, not ahead
 }
 
+TEST(VpfController, ASmallThingBesideGetsTheSideMarginAndAStillPersonOnlyItsOwn)
+{
+  // compact_object.side_margin_m: a small echo on a side sonar's axis (within
+  // side_half_angle_rad) is that much nearer, one behind it is not. A still
+  // person is an obstacle still_person_margin_m nearer, not the compact
+  // margin on top as well.
+  const double range = 0.9, margin = 0.25, side = 0.15, still_margin = 0.1;
+  const double clearance = range - robot().radius_m;
+  auto clearanceWith = [&](double side_m, double bearing, bool still) {
+    VpfParams params;
+    params.compact_object.margin_m = margin;
+    params.compact_object.side_margin_m = side_m;
+    params.still_person_margin_m = still_margin;
+    VpfController c(params, robot());
+    hfr::Perception p = eightZones(0.0);
+    put(p, still ? hfr::ZoneClass::HUMAN : hfr::ZoneClass::OBJECT, range, bearing);
+    for (hfr::ZoneReport& z : p.zones) z.still_person = still && z.decision == hfr::ZoneClass::HUMAN;
+    double t = 0.0;
+    return repeat(c, at(0.0, 0.0, 0.0, 0.0), Vec2(6.0, 0.0), p, 3, t).obstacle_clearance_m;
+  };
+  EXPECT_NEAR(clearanceWith(side, PI / 2.0, false), clearance - side, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(side, -PI / 2.0, false), clearance - side, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(0.0, PI / 2.0, false), clearance, EQ_TOL);  // off
+  EXPECT_NEAR(clearanceWith(side, 3.0 * PI / 4.0, false), clearance, EQ_TOL);  // behind the side
+  EXPECT_NEAR(clearanceWith(side, 0.0, false), clearance - margin, EQ_TOL);  // ahead: margin_m
+  EXPECT_NEAR(clearanceWith(side, 0.0, true), clearance - still_margin, EQ_TOL);
+  EXPECT_NEAR(clearanceWith(side, PI / 2.0, true), clearance - still_margin, EQ_TOL);
+}
+
 TEST(VpfController, CompactObjectParamsAreValidated)
 {
   VpfParams params;
@@ -858,8 +887,10 @@ TEST(VpfController, CompactObjectParamsAreValidated)
   params.compact_object.max_zones = 0;
   params.compact_object.half_angle_rad = 4.0;
   params.compact_object.range_step_m = 0.0;
+  params.compact_object.side_margin_m = -0.1;
+  params.compact_object.side_half_angle_rad = 0.5;  // below half_angle_rad
   const std::vector<std::string> e = params.validate();
-  ASSERT_EQ(e.size(), 4u);
+  ASSERT_EQ(e.size(), 6u);
   for (const std::string& s : e) EXPECT_EQ(s.rfind("compact_object.", 0), 0u) << s;
 }
 

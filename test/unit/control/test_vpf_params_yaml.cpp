@@ -33,7 +33,7 @@ vpf:
   governor: {enabled: false, human_speed_m_s: 2.0, slide_band_m: 0.2, human_half_angle_rad: 0.5}
   stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
-  compact_object: {margin_m: 0.3, max_zones: 3}
+  compact_object: {margin_m: 0.3, max_zones: 3, side_margin_m: 0.1, side_half_angle_rad: 1.7}
   prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7,
                arrived_only: true, fit_min_s: 0.7, max_fit_rms_m: 0.05, fit_trim_sigma: 3.5, dodge_range_m: 0.9,
                restart_keep_s: 1.2, restart_believed_s: 0.8}
@@ -63,6 +63,8 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.gnron.exponent, 1.5, EQ_TOL);
   EXPECT_NEAR(p.compact_object.margin_m, 0.3, EQ_TOL);
   EXPECT_EQ(p.compact_object.max_zones, 3);
+  EXPECT_NEAR(p.compact_object.side_margin_m, 0.1, EQ_TOL);
+  EXPECT_NEAR(p.compact_object.side_half_angle_rad, 1.7, EQ_TOL);
   EXPECT_NEAR(p.compact_object.range_step_m, 0.6, EQ_TOL);  // default kept
   EXPECT_TRUE(p.prediction.enabled);
   EXPECT_NEAR(p.prediction.horizon_s, 2.5, EQ_TOL);
