@@ -51,8 +51,12 @@ std::vector<std::string> CompactObjectParams::validate() const
   if (!(std::isfinite(half_angle_rad) && half_angle_rad > 0.0 && half_angle_rad <= PI))
     e.push_back("half_angle_rad must be in (0, pi]");
   if (!(std::isfinite(side_margin_m) && side_margin_m >= 0.0)) e.push_back("side_margin_m must be >= 0 m");
-  if (!(std::isfinite(side_half_angle_rad) && side_half_angle_rad >= half_angle_rad && side_half_angle_rad <= PI))
-    e.push_back("side_half_angle_rad must be in [half_angle_rad, pi]");
+  // Checked against half_angle_rad only when it is used: a user widening
+  // "ahead" alone should not have to move "beside" too.
+  if (!(std::isfinite(side_half_angle_rad) && side_half_angle_rad > 0.0 && side_half_angle_rad <= PI))
+    e.push_back("side_half_angle_rad must be in (0, pi]");
+  else if (side_margin_m > 0.0 && side_half_angle_rad < half_angle_rad)
+    e.push_back("side_half_angle_rad must be >= half_angle_rad while side_margin_m > 0");
   if (!positiveFinite(range_step_m)) e.push_back("range_step_m must be > 0 m");
   return e;
 }

@@ -48,7 +48,9 @@ struct CompactObjectParams
   /// margin_m: pushed from the side as hard as from ahead, the robot swerved
   /// into whoever stood or walked on its other side.
   double side_margin_m = 0.0;
-  double side_half_angle_rad = 1.6;  ///< "beside": half_angle_rad < |echo bearing| <= this [rad], in [half_angle_rad, pi]
+  /// "beside": half_angle_rad < |echo bearing| <= this [rad], in (0, pi],
+  /// >= half_angle_rad while side_margin_m > 0; 1.6 takes in the side sonars.
+  double side_half_angle_rad = 1.6;
   double range_step_m = 0.6;      ///< neighbouring echoes further apart than this [m] are separate things, > 0
 
   /// Every problem with the values; empty when valid.

@@ -888,10 +888,16 @@ TEST(VpfController, CompactObjectParamsAreValidated)
   params.compact_object.half_angle_rad = 4.0;
   params.compact_object.range_step_m = 0.0;
   params.compact_object.side_margin_m = -0.1;
-  params.compact_object.side_half_angle_rad = 0.5;  // below half_angle_rad
+  params.compact_object.side_half_angle_rad = 0.0;
   const std::vector<std::string> e = params.validate();
   ASSERT_EQ(e.size(), 6u);
   for (const std::string& s : e) EXPECT_EQ(s.rfind("compact_object.", 0), 0u) << s;
+  // "Beside" narrower than "ahead": an error only while the side margin is on.
+  VpfParams narrow;
+  narrow.compact_object.half_angle_rad = 2.0;
+  EXPECT_TRUE(narrow.validate().empty());
+  narrow.compact_object.side_margin_m = 0.15;
+  EXPECT_EQ(narrow.validate().size(), 1u);
 }
 
 TEST(VpfController, StillPersonMarginMustBeFinite)
