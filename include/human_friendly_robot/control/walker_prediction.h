@@ -126,9 +126,11 @@ struct WalkerTrack
   /// (hfr_run --walker-truth=future); beyond its end, at its last point.
   /// Empty: constant velocity, as the tracker predicts.
   std::vector<Vec2> path_m = {};
-  /// Since when it has been believed without a break [s]; +inf while it is not.
+  /// Since when it has been believed without a break [s]; +inf while it is
+  /// not. Kept only with PredictionParams::restart_keep_s > 0 (+inf without).
   double believed_since_s = std::numeric_limits<double>::infinity();
-  /// It was believed for PredictionParams::restart_believed_s without a break.
+  /// It was believed for PredictionParams::restart_believed_s without a
+  /// break (with restart_keep_s > 0; false without).
   bool was_believed = false;
 };
 
