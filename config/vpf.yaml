@@ -104,6 +104,16 @@ vpf:
     # 12), success 0.988 -> 0.990; 20 seeds: the paper's scenario 16 -> 17,
     # standing_person 16 -> 15 (docs/benchmark.md, "Eleventh round").
     human_half_angle_rad: 0.4
+    # A HUMAN echo also caps the speed toward it as an obstacle's does
+    # (obstacle_stop, obstacle_margin_m), at every bearing; the default,
+    # spelled out: with human_half_angle_rad 0.4 nothing else kept the robot
+    # from driving into a person beside-ahead. 18 suites: contacts with the
+    # robot moving toward the person at more than 0.02 m/s 28 -> 1 (> 0.1
+    # m/s 14 -> 0), human contacts 173 -> 174, obstacle contacts 8 -> 10,
+    # time within 0.45 m 1.76 / 1.92 / 2.24 % -> 1.78 / 1.92 / 2.21 % (six
+    # suites / 1-6 / 101-106); the named scenarios over 300 seeds unchanged
+    # (docs/benchmark.md, "Twenty-third round").
+    obstacle_stop_for_people: true
     # The attraction may not pull toward a detected person faster than the
     # stopping model allows, so near people the human terms set the direction.
     shape_attraction: true

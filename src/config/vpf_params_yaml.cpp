@@ -78,6 +78,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   g.get("slow_in_unknown_near_human", p.governor.slow_in_unknown_near_human);
   g.get("shape_attraction", p.governor.shape_attraction);
   g.get("obstacle_stop", p.governor.obstacle_stop);
+  g.get("obstacle_stop_for_people", p.governor.obstacle_stop_for_people);
   g.get("obstacle_margin_m", p.governor.obstacle_margin_m);
   g.get("slide_band_m", p.governor.slide_band_m);
   g.finish();

@@ -125,7 +125,12 @@ SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, 
   if (perception.zones.empty())
   {
     if (perception.nearest_human.valid)
+    {
       capHuman(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m, cap);
+      if (p.obstacle_stop && p.obstacle_stop_for_people)
+        capObstacle(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m,
+                    cap);
+    }
     if (p.obstacle_stop && perception.nearest_obstacle.valid)
       capObstacle(p, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad, robot_radius_m,
                   cap);
@@ -137,6 +142,7 @@ SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, 
     if (z.decision == ZoneClass::HUMAN)
     {
       capHuman(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
+      if (p.obstacle_stop && p.obstacle_stop_for_people) capObstacle(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
       continue;
     }
     if (p.obstacle_stop && z.decision != ZoneClass::FREE)

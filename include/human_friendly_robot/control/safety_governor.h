@@ -57,6 +57,11 @@ struct GovernorParams
   /// robot, never steers it, so it keeps obstacle contacts out of the human
   /// case of eq. 11 (obstacle terms suppressed) without weakening human priority.
   bool obstacle_stop = true;
+  /// True (with obstacle_stop): a HUMAN echo caps the speed toward it as an
+  /// obstacle's does, at every bearing, on top of the human cap within
+  /// human_half_angle_rad. A person beside-ahead is still passed, but never
+  /// driven into faster than the robot could stop short of a wall.
+  bool obstacle_stop_for_people = true;
   double obstacle_margin_m = 0.03;        ///< clearance left in front of an obstacle at standstill [m]
   /// >= 0: V_sum (eq. 11) loses its component toward every echo not decided
   /// HUMAN whose clearance is below obstacle_margin_m + slide_band_m [m], so
@@ -104,10 +109,11 @@ double maxObstacleApproachSpeed(const GovernorParams& params, double clearance_m
 double closingDistance(const GovernorParams& params, double approach_m_s);
 
 /// The forward-speed cap for a differential-drive robot that moves along +x of
-/// base_link: for every zone decided HUMAN with an echo, v cos(bearing) must not
-/// exceed maxApproachSpeed(); an UNKNOWN zone ahead caps v at unknown_speed_m_s;
-/// with obstacle_stop, v cos(bearing) toward every other echo must not exceed
-/// maxObstacleApproachSpeed().
+/// base_link: for every zone decided HUMAN with an echo within
+/// human_half_angle_rad, v cos(bearing) must not exceed maxApproachSpeed(); an
+/// UNKNOWN zone ahead caps v at unknown_speed_m_s; with obstacle_stop, v
+/// cos(bearing) toward every other echo (and, with obstacle_stop_for_people,
+/// every HUMAN one) must not exceed maxObstacleApproachSpeed().
 /// If perception.zones is empty, perception.nearest_human is used instead.
 /// @param robot_radius_m  to turn ranges from the base_link origin into clearances [m]
 /// @return no cap when disabled

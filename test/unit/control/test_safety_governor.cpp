@@ -110,6 +110,7 @@ TEST(SafetyGovernor, HumanHalfAngleLeavesPeopleBesideAheadUncapped)
 {
   GovernorParams p;
   p.human_half_angle_rad = 0.4;
+  p.obstacle_stop_for_people = false;  // the human cap alone (see the next test)
   hfr::Perception perception = eightZones();
   perception.zones[1].decision = hfr::ZoneClass::HUMAN;  // 45 deg, 0.1 m from the rim: passed, not capped
   perception.zones[1].range_m = 0.3;
@@ -128,6 +129,45 @@ TEST(SafetyGovernor, HumanHalfAngleLeavesPeopleBesideAheadUncapped)
   // A human we cannot place still stops the robot.
   bare.nearest_human.bearing_rad = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(computeSpeedCap(p, bare, 0.2).max_forward_m_s, 0.0);
+}
+
+TEST(SafetyGovernor, PeopleBesideAheadAreStoppedForAsObstaclesAre)
+{
+  GovernorParams p;
+  p.human_half_angle_rad = 0.4;  // no human cap at 45 deg
+  const double cos45 = std::cos(PI / 4.0);
+  hfr::Perception perception = eightZones();
+  perception.zones[1].decision = hfr::ZoneClass::HUMAN;  // 45 deg, 0.1 m from the rim
+  perception.zones[1].range_m = 0.3;
+  SpeedCap cap = computeSpeedCap(p, perception, 0.2);
+  EXPECT_EQ(cap.cause, SpeedLimitCause::OBSTACLE_STOP);
+  EXPECT_NEAR(cap.max_forward_m_s, maxObstacleApproachSpeed(p, 0.1) / cos45, EQ_TOL);
+  EXPECT_LT(cap.max_forward_m_s, 0.5);
+  // Within the margin: no closer at all.
+  perception.zones[1].range_m = 0.2 + 0.5 * p.obstacle_margin_m;
+  EXPECT_EQ(computeSpeedCap(p, perception, 0.2).max_forward_m_s, 0.0);
+  // 1 m away the robot passes them at full speed (the human terms steer it).
+  perception.zones[1].range_m = 1.2;
+  EXPECT_GT(computeSpeedCap(p, perception, 0.2).max_forward_m_s, 1.0);
+  // Beside: driving on does not close the gap.
+  perception.zones[1] = eightZones().zones[1];
+  perception.zones[2].decision = hfr::ZoneClass::HUMAN;
+  perception.zones[2].range_m = 0.25;
+  EXPECT_EQ(computeSpeedCap(p, perception, 0.2).cause, SpeedLimitCause::NONE);
+  // Off with obstacle_stop too.
+  perception.zones[2] = eightZones().zones[2];
+  perception.zones[1].decision = hfr::ZoneClass::HUMAN;
+  perception.zones[1].range_m = 0.3;
+  p.obstacle_stop = false;
+  EXPECT_EQ(computeSpeedCap(p, perception, 0.2).cause, SpeedLimitCause::NONE);
+  // Without zones, the nearest human the same way.
+  p.obstacle_stop = true;
+  hfr::Perception bare;
+  bare.trusted = true;
+  bare.nearest_human = hfr::Nearest{true, 0.3, PI / 4.0};
+  cap = computeSpeedCap(p, bare, 0.2);
+  EXPECT_EQ(cap.cause, SpeedLimitCause::OBSTACLE_STOP);
+  EXPECT_NEAR(cap.max_forward_m_s, maxObstacleApproachSpeed(p, 0.1) / cos45, EQ_TOL);
 }
 
 TEST(SafetyGovernor, UsesNearestHumanWithoutZones)

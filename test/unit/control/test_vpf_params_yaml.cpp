@@ -30,7 +30,8 @@ vpf:
           opposite_obstacle_min_rad: 1.2}
   human_zone: {zone: {radius_m: 0.35}}
   limits: {max_speed_m_s: 0.4, turn_away_from_human: true}
-  governor: {enabled: false, human_speed_m_s: 2.0, slide_band_m: 0.2, human_half_angle_rad: 0.5}
+  governor: {enabled: false, human_speed_m_s: 2.0, slide_band_m: 0.2, human_half_angle_rad: 0.5,
+             obstacle_stop_for_people: false}
   stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
   compact_object: {margin_m: 0.3, max_zones: 3, side_margin_m: 0.1, side_half_angle_rad: 1.7}
@@ -57,6 +58,8 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.governor.human_speed_m_s, 2.0, EQ_TOL);
   EXPECT_NEAR(p.governor.slide_band_m, 0.2, EQ_TOL);
   EXPECT_NEAR(p.governor.human_half_angle_rad, 0.5, EQ_TOL);
+  EXPECT_FALSE(p.governor.obstacle_stop_for_people);
+  EXPECT_TRUE(p.governor.obstacle_stop);  // default kept
   EXPECT_EQ(p.stuck.oscillation_flips, 8);
   EXPECT_FALSE(p.stuck.escape_enabled);
   EXPECT_NEAR(p.stuck.follow_jump_m, 0.4, EQ_TOL);
