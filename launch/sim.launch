@@ -23,6 +23,7 @@
   <arg name="pin" value="$(find human_friendly_robot)/scripts/pin_cpu $(arg cpu)"/>
   <arg name="sim_required" default="true" doc="end the whole launch when the scenario ends"/>
   <arg name="manager" default="hfr_manager" doc="the stack's nodelet manager (robot.launch)"/>
+  <arg name="truth_subscribers" default="0" doc="start the run once ground_truth has this many connected subscribers"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -56,5 +57,6 @@
     <param name="trajectory_png" value="$(arg trajectory_png)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="stack_node" value="$(arg manager)"/>
+    <param name="truth_subscribers" value="$(arg truth_subscribers)"/>
   </node>
 </launch>

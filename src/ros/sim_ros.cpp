@@ -58,6 +58,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
     r.get("world_frame", o.world_frame);
     r.get("seed", o.seed);
     r.get("stack_node", o.stack_node);
+    r.get("truth_subscribers", o.truth_subscribers);
     config::YamlReader robot = r.child("robot");
     config::read(robot, robot_);
     if (o.time_mode != "lockstep" && o.time_mode != "realtime")
@@ -65,6 +66,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh)
     if (!(o.rate > 0.0)) r.error("rate", "must be > 0");
     if (!(o.lockstep_timeout_s > 0.0)) r.error("lockstep_timeout_s", "must be > 0");
     if (!(o.startup_timeout_s > 0.0)) r.error("startup_timeout_s", "must be > 0");
+    if (o.truth_subscribers < 0) r.error("truth_subscribers", "must be >= 0");
     std::string why;
     if (!bridge::lcmUrlStaysOnHost(o.lcm_url, why)) r.error("lcm_url", why);
     if (!(o.pixels_per_m > 0.0)) r.error("pixels_per_m", "must be > 0");
@@ -283,6 +285,19 @@ bool SimRos::waitForStack()
                                      << options_.startup_timeout_s << " s");
       return false;
     }
+  }
+  // 4. Whoever watches the ground truth is connected (the rostest checker
+  //    lost a whole 0.3 s lockstep run it subscribed to in time, but whose
+  //    connection came after the run).
+  while (static_cast<int>(truth_pub_.getNumSubscribers()) < options_.truth_subscribers && ros::ok() &&
+         wallNow() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (static_cast<int>(truth_pub_.getNumSubscribers()) < options_.truth_subscribers)
+  {
+    ROS_ERROR_STREAM("simulator: " << truth_pub_.getNumSubscribers() << " of " << options_.truth_subscribers
+                                   << " ground_truth subscribers connected after " << options_.startup_timeout_s
+                                   << " s");
+    return false;
   }
   // The status was only the goal handshake: its per-frame TCP message would
   // compete with the frame -> command chain for the CPUs.

@@ -27,7 +27,9 @@
 /// `trajectory_png`, `pixels_per_m`, `seed` (>= 0 overrides the scenario's),
 /// `stack_node` (the nodelet manager; the run starts only once its
 /// subscriptions of the frame -> command chain are connected, so a slow
-/// start cannot cost the first frames and shift a lockstep run), `robot/*`
+/// start cannot cost the first frames and shift a lockstep run),
+/// `truth_subscribers` (the run starts only once `ground_truth` has this many
+/// connected subscribers, e.g. a rostest checker), `robot/*`
 /// (config/robot.yaml).
 #pragma once
 
@@ -92,6 +94,9 @@ private:
     /// Node whose subscriptions of the frame -> command chain must be
     /// connected before the run starts (the nodelet manager); empty = no check.
     std::string stack_node;
+    /// Connected `ground_truth` subscribers the run waits for: a lockstep run
+    /// of a short scenario can end before a late subscription connects.
+    int truth_subscribers = 0;
   };
 
   /// The bridge heartbeats and fusion's human_zones are connected (mutex_ held).
