@@ -48,7 +48,8 @@ void capHuman(const GovernorParams& p, double range_m, double bearing_rad, doubl
   }
 }
 
-void capObstacle(const GovernorParams& p, double range_m, double bearing_rad, double robot_radius_m, SpeedCap& cap)
+void capObstacle(const GovernorParams& p, double range_m, double bearing_rad, double robot_radius_m, SpeedCap& cap,
+                 SpeedLimitCause cause = SpeedLimitCause::OBSTACLE_STOP)
 {
   if (!(range_m < std::numeric_limits<double>::infinity()) || !std::isfinite(bearing_rad)) return;
   const double c = std::cos(bearing_rad);
@@ -57,7 +58,7 @@ void capObstacle(const GovernorParams& p, double range_m, double bearing_rad, do
   if (v < cap.max_forward_m_s)
   {
     cap.max_forward_m_s = v;
-    cap.cause = SpeedLimitCause::OBSTACLE_STOP;
+    cap.cause = cause;
   }
 }
 
@@ -128,8 +129,8 @@ SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, 
     {
       capHuman(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m, cap);
       if (p.obstacle_stop && p.obstacle_stop_for_people)
-        capObstacle(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m,
-                    cap);
+        capObstacle(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m, cap,
+                    SpeedLimitCause::HUMAN_STOP);
     }
     if (p.obstacle_stop && perception.nearest_obstacle.valid)
       capObstacle(p, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad, robot_radius_m,
@@ -142,7 +143,8 @@ SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, 
     if (z.decision == ZoneClass::HUMAN)
     {
       capHuman(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
-      if (p.obstacle_stop && p.obstacle_stop_for_people) capObstacle(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
+      if (p.obstacle_stop && p.obstacle_stop_for_people)
+        capObstacle(p, z.range_m, z.bearing_rad, robot_radius_m, cap, SpeedLimitCause::HUMAN_STOP);
       continue;
     }
     if (p.obstacle_stop && z.decision != ZoneClass::FREE)

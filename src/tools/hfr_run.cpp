@@ -63,6 +63,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -165,12 +166,12 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
   const hfr::Pose2& pose = sim.robotPose();
   std::snprintf(head, sizeof(head), "%s,%d,%.3f,%.3f,%.3f,%.4f,", sc.name.c_str(), sc.seed, sim.timeS(), pose.x_m,
                 pose.y_m, pose.yaw_rad);
-  static const char* const CAUSES[] = {"", "human", "unknown", "obstacle"};
+  static const char* const CAUSES[] = {"", "human", "unknown", "obstacle", "human_stop"};
   const auto cause = static_cast<unsigned>(c.speed_cap.cause);
   char cmd[128];
   std::snprintf(cmd, sizeof(cmd), "%.3f,%.3f,%s,%s,%.3f,%s", c.v_m_s, c.omega_rad_s, hfr::control::toString(c.vpf_case),
                 hfr::control::toString(c.status), std::min(c.speed_cap.max_forward_m_s, 99.0),
-                cause < 4 ? CAUSES[cause] : "?");
+                cause < std::size(CAUSES) ? CAUSES[cause] : "?");
   std::string humans;
   for (const hfr::sim::HumanState& h : sim.world().humans())
   {

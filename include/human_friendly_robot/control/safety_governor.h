@@ -81,9 +81,8 @@ enum class SpeedLimitCause : uint8_t
   NONE = 0,              ///< no cap
   HUMAN_SEPARATION = 1,  ///< a detected human (stopping distance)
   UNKNOWN_ZONE = 2,      ///< an UNKNOWN zone ahead
-  /// An echo ahead, stopped short of as a static obstacle (obstacle_stop; a
-  /// person's too, obstacle_stop_for_people).
-  OBSTACLE_STOP = 3,
+  OBSTACLE_STOP = 3,     ///< an obstacle echo ahead (stopping distance, obstacle_stop)
+  HUMAN_STOP = 4,        ///< a HUMAN echo stopped short of as an obstacle (obstacle_stop_for_people)
 };
 
 /// The governor's verdict for one perception frame.

@@ -140,7 +140,7 @@ TEST(SafetyGovernor, PeopleBesideAheadAreStoppedForAsObstaclesAre)
   perception.zones[1].decision = hfr::ZoneClass::HUMAN;  // 45 deg, 0.1 m from the rim
   perception.zones[1].range_m = 0.3;
   SpeedCap cap = computeSpeedCap(p, perception, 0.2);
-  EXPECT_EQ(cap.cause, SpeedLimitCause::OBSTACLE_STOP);
+  EXPECT_EQ(cap.cause, SpeedLimitCause::HUMAN_STOP);
   EXPECT_NEAR(cap.max_forward_m_s, maxObstacleApproachSpeed(p, 0.1) / cos45, EQ_TOL);
   EXPECT_LT(cap.max_forward_m_s, 0.5);
   // Within the margin: no closer at all.
@@ -166,7 +166,7 @@ TEST(SafetyGovernor, PeopleBesideAheadAreStoppedForAsObstaclesAre)
   bare.trusted = true;
   bare.nearest_human = hfr::Nearest{true, 0.3, PI / 4.0};
   cap = computeSpeedCap(p, bare, 0.2);
-  EXPECT_EQ(cap.cause, SpeedLimitCause::OBSTACLE_STOP);
+  EXPECT_EQ(cap.cause, SpeedLimitCause::HUMAN_STOP);
   EXPECT_NEAR(cap.max_forward_m_s, maxObstacleApproachSpeed(p, 0.1) / cos45, EQ_TOL);
 }
 
