@@ -286,15 +286,15 @@ bool SimRos::waitForStack()
       return false;
     }
   }
-  // 4. Whoever watches the ground truth is connected (the rostest checker
-  //    lost a whole 0.3 s lockstep run it subscribed to in time, but whose
-  //    connection came after the run).
-  while (static_cast<int>(truth_pub_.getNumSubscribers()) < options_.truth_subscribers && ros::ok() &&
-         wallNow() < deadline)
+  // 4. Whoever watches the ground truth is connected: a lockstep run can end
+  //    (goal_near_wall: 12.7 s of sim time in 0.3 s) before a subscription
+  //    made before it has connected, and the rostest checker saw nothing.
+  auto watchers = [this] { return static_cast<int>(truth_pub_.getNumSubscribers()); };
+  while (watchers() < options_.truth_subscribers && ros::ok() && wallNow() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  if (static_cast<int>(truth_pub_.getNumSubscribers()) < options_.truth_subscribers)
+  if (watchers() < options_.truth_subscribers)
   {
-    ROS_ERROR_STREAM("simulator: " << truth_pub_.getNumSubscribers() << " of " << options_.truth_subscribers
+    ROS_ERROR_STREAM("simulator: " << watchers() << " of " << options_.truth_subscribers
                                    << " ground_truth subscribers connected after " << options_.startup_timeout_s
                                    << " s");
     return false;
