@@ -62,6 +62,15 @@ void capObstacle(const GovernorParams& p, double range_m, double bearing_rad, do
   }
 }
 
+// A HUMAN echo: the human cap (within human_half_angle_rad) and, with
+// obstacle_stop_for_people, the obstacle stop at every bearing.
+void capPerson(const GovernorParams& p, double range_m, double bearing_rad, double robot_radius_m, SpeedCap& cap)
+{
+  capHuman(p, range_m, bearing_rad, robot_radius_m, cap);
+  if (p.obstacle_stop && p.obstacle_stop_for_people)
+    capObstacle(p, range_m, bearing_rad, robot_radius_m, cap, SpeedLimitCause::HUMAN_STOP);
+}
+
 }  // namespace
 
 std::vector<std::string> GovernorParams::validate() const
@@ -126,12 +135,7 @@ SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, 
   if (perception.zones.empty())
   {
     if (perception.nearest_human.valid)
-    {
-      capHuman(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m, cap);
-      if (p.obstacle_stop && p.obstacle_stop_for_people)
-        capObstacle(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m, cap,
-                    SpeedLimitCause::HUMAN_STOP);
-    }
+      capPerson(p, perception.nearest_human.range_m, perception.nearest_human.bearing_rad, robot_radius_m, cap);
     if (p.obstacle_stop && perception.nearest_obstacle.valid)
       capObstacle(p, perception.nearest_obstacle.range_m, perception.nearest_obstacle.bearing_rad, robot_radius_m,
                   cap);
@@ -142,9 +146,7 @@ SpeedCap computeSpeedCap(const GovernorParams& p, const Perception& perception, 
   {
     if (z.decision == ZoneClass::HUMAN)
     {
-      capHuman(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
-      if (p.obstacle_stop && p.obstacle_stop_for_people)
-        capObstacle(p, z.range_m, z.bearing_rad, robot_radius_m, cap, SpeedLimitCause::HUMAN_STOP);
+      capPerson(p, z.range_m, z.bearing_rad, robot_radius_m, cap);
       continue;
     }
     if (p.obstacle_stop && z.decision != ZoneClass::FREE)
