@@ -291,6 +291,11 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_contact_analysis.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_run --gtest_output=xml:${_ca_xml}"
     DEPENDENCIES hfr_run)
 
+  # scripts/tracking_error sorts the tracks by their person's change of walk.
+  set(_te_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-tracking_error.xml)
+  catkin_run_tests_target(rosunit tracking_error rosunit-tracking_error.xml
+    COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_tracking_error.py --gtest_output=xml:${_te_xml}")
+
   # hfr_avoidability finds escapes where there are some and none where there are none.
   set(_av_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-avoidability.xml)
   catkin_run_tests_target(rosunit avoidability rosunit-avoidability.xml
