@@ -578,6 +578,24 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   omega = d.omega_rad_s;
 }
 
+double VpfController::sideBearing(const RobotState& state, const Detection& obstacle) const
+{
+  if (!has_side_people_) return obstacle.bearing_rad;
+  // The echo is where the sonar saw it; a person's centre lies up to a body
+  // radius behind it, and a small thing's margin (compact_object) put it nearer.
+  const Vec2 echo = (obstacle.clearance_m + robot_.radius_m) * bearingUnit(obstacle.bearing_rad);
+  double bearing = obstacle.bearing_rad, nearest_m = SIDE_TRUTH_MATCH_M;
+  for (const Vec2& person : side_people_)
+  {
+    const Vec2 local = state.pose.toLocal(person);
+    const double d = (local - echo).norm();
+    if (d >= nearest_m) continue;
+    nearest_m = d;
+    bearing = std::atan2(local.y(), local.x());
+  }
+  return bearing;
+}
+
 double VpfController::turnBehind(double turn_rad, const Detection& person)
 {
   if (turn_side_ == 0)
@@ -642,7 +660,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     if (now_s < escape_until_s_ && params_.stuck.escape_until_progress && escape_side_ != 0)
       obstacle_side_.force(now_s, escape_side_);
     else
-      side = obstacle_side_.select(now_s, obstacle.bearing_rad, goal_local, f.rotation_hysteresis,
+      side = obstacle_side_.select(now_s, sideBearing(state, obstacle), goal_local, f.rotation_hysteresis,
                                    f.rotation_side_memory_s);
     t.v_rep = out.gnron_scale * repulsiveVelocity(f.obstacle_gain, obstacle.clearance_m, obstacle.bearing_rad,
                                                   f.obstacle_decay_m, f.min_distance_m);  // V_rep, eq. 8

@@ -174,6 +174,7 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
   TruthWalkers truth(params.walker_truth, params.vpf.prediction, params.robot.radius_m);
   const bool matched = correctsTracks(params.walker_truth.source);
   std::vector<control::WalkerTrack> confident;
+  std::vector<Vec2> side_people;
   while (!simulator.done())
   {
     const sim::StepOutput& out = simulator.runToNextSensorFrame();
@@ -193,6 +194,13 @@ sim::RunResult runInProcess(const sim::Scenario& scenario, const PipelineParams&
       }
       else if (params.walker_truth.source != WalkerTruth::Source::TRACKER)
         pipeline.overrideWalkers(truth.update(simulator, scenario.robot_start, pipeline.fusion().perception));
+      if (params.walker_truth.obstacle_side)
+      {
+        side_people.clear();
+        for (const sim::HumanState& h : simulator.world().humans())
+          side_people.push_back(scenario.robot_start.toLocal(h.position_m));
+        pipeline.overrideObstacleSide(side_people);
+      }
       if (const std::optional<MotorCommand> c = pipeline.onSensorFrame(f)) simulator.applyCommand(*c);
       const Perception& p = pipeline.fusion().perception;
       if (!p.trusted) continue;

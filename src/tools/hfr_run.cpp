@@ -7,7 +7,7 @@
 //           [--controller vpf|vpf_no_priority|apf] [--seeds N] [--results FILE]
 //           [--render FILE.avi|DIR] [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]
 //           [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future|future-seen]]
-//           [--walker-truth-delay S] [--walker-truth-known S]
+//           [--walker-truth-delay S] [--walker-truth-known S] [--side-truth]
 //
 // --trace (in process) writes one CSV row per sensor frame: the ground truth
 // (robot pose, human positions), fusion's zone decisions (one letter per zone:
@@ -38,6 +38,11 @@
 // their last velocity), which tells what the dodge could do with prediction
 // no tracker can give; future-seen gives those paths only for the people
 // seen gives.
+//
+// --side-truth (in process) chooses the side V_rot turns round an obstacle by
+// the bearing of the simulator's person nearest its echo (within 0.8 m)
+// instead of the echo's, which is its sonar's axis: what knowing where in a
+// cone a person who stands is would give.
 //
 // --controller picks the benchmark baseline in process (the nodelets always
 // run the VPF): vpf = the paper's VPF with human priority (config/vpf.yaml),
@@ -228,12 +233,14 @@ int usage(const char* why)
                "               [--controller vpf|vpf_no_priority|apf] [--results FILE] [--render FILE.avi|DIR]\n"
                "               [--trace FILE.csv] [--config DIR] [--quiet] [--summary-only]\n"
                "               [--walker-truth[=all|seen|trackable|matched|matched-velocity|matched-state|future|future-seen]]\n"
-               "               [--walker-truth-delay S] [--walker-truth-known S]\n"
+               "               [--walker-truth-delay S] [--walker-truth-known S] [--side-truth]\n"
                "--walker-truth: in process, vpf/prediction gets the simulator's people instead of its tracker's\n"
                "estimates (all, those fusion saw as HUMAN, those by arrived echoes off wall lines), or its\n"
                "tracker's tracks near a person (matched), with their velocity or position too from the simulator,\n"
                "or every person with the path they will walk (future; known for S s, then constant velocity),\n"
-               "or only those fusion saw as HUMAN with theirs (future-seen)\n",
+               "or only those fusion saw as HUMAN with theirs (future-seen)\n"
+               "--side-truth: in process, V_rot turns round the obstacle by the bearing of the simulator's\n"
+               "person nearest its echo, not the echo's (its sonar's axis)\n",
                why);
   return 2;
 }
@@ -336,6 +343,7 @@ int main(int argc, char** argv)
       else if (from == "future-seen") o.walker_truth.source = Source::FUTURE_SEEN;
       else return usage("--walker-truth=all|seen|trackable|matched|matched-velocity|matched-state|future|future-seen");
     }
+    else if (a == "--side-truth") o.walker_truth.obstacle_side = true;
     else if (a == "--walker-truth-delay" || a == "--walker-truth-known")
     {
       const std::string v = value();
@@ -355,6 +363,7 @@ int main(int argc, char** argv)
   if (o.mode == "stack" && !o.trace.empty()) return usage("--trace works in process only");
   const bool walker_truth = o.walker_truth.source != hfr::pipeline::WalkerTruth::Source::TRACKER;
   if (o.mode == "stack" && walker_truth) return usage("--walker-truth works in process only");
+  if (o.mode == "stack" && o.walker_truth.obstacle_side) return usage("--side-truth works in process only");
   if (const std::vector<std::string> e = o.walker_truth.validate(); !e.empty()) return usage(e.front().c_str());
 
   std::vector<std::string> files;

@@ -155,6 +155,18 @@ public:
   {
     return has_walker_override_ ? &walker_override_ : nullptr;
   }
+  /// overrideObstacleSide(): a person this close to the obstacle's echo is it [m].
+  static constexpr double SIDE_TRUTH_MATCH_M = 0.8;
+  /// From now on V_rot's side is chosen from the bearing of the nearest of
+  /// @p people_m (odom), given before each step, within SIDE_TRUTH_MATCH_M
+  /// of the obstacle's echo, instead of the echo's (its sonar's axis): the
+  /// simulator's people, for measuring what knowing where a small thing
+  /// lies in its cone could give (hfr_run --side-truth).
+  void overrideObstacleSide(std::vector<Vec2> people_m)
+  {
+    side_people_ = std::move(people_m);
+    has_side_people_ = true;
+  }
 
 private:
   struct Detection
@@ -171,6 +183,9 @@ private:
   /// @p person (LimitParams::turn_away_from_human); kept while V_sum stays
   /// behind.
   double turnBehind(double turn_rad, const Detection& person);
+  /// The bearing V_rot's side is chosen by: @p obstacle's, or with
+  /// overrideObstacleSide() that of the given person nearest its echo.
+  double sideBearing(const RobotState& state, const Detection& obstacle) const;
   /// The step after every refusal check passed: goal tolerance, eq. 11, limits.
   VpfOutput move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
                  double now_s);
@@ -254,6 +269,8 @@ private:
   PredictionScene walker_scene_;               ///< this step's walkers and echoes in base_link (scratch)
   std::vector<WalkerTrack> walker_override_;   ///< overrideWalkers()
   bool has_walker_override_ = false;
+  std::vector<Vec2> side_people_;              ///< overrideObstacleSide()
+  bool has_side_people_ = false;
 
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
   std::vector<Detection> obstacles_;  ///< every obstacle in A1 (scratch, field.opposite_obstacle_min_rad)

@@ -74,6 +74,11 @@ struct WalkerTruth
   /// (its people walked on with the robot held still), then at their last
   /// velocity [s], >= 0; 0 is constant velocity, as ALL.
   double known_s = std::numeric_limits<double>::infinity();
+  /// V_rot's side from where the simulator's people are, not from the
+  /// obstacle echo's bearing (VpfController::overrideObstacleSide), with any
+  /// source: what knowing where a person who stands lies in a sonar's cone
+  /// would give (docs/benchmark.md, "Twenty-fifth round").
+  bool obstacle_side = false;
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;
@@ -109,6 +114,8 @@ public:
 
   /// The VPF's walkers for the next frames (VpfController::overrideWalkers).
   void overrideWalkers(std::vector<control::WalkerTrack> tracks) { controller_.overrideWalkers(std::move(tracks)); }
+  /// V_rot's side from these people (VpfController::overrideObstacleSide).
+  void overrideObstacleSide(std::vector<Vec2> people_m) { controller_.overrideObstacleSide(std::move(people_m)); }
 
   /// Encoder feedback from the driver (odometry, fault flags).
   void onMotorState(const MotorState& state);

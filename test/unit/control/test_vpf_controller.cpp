@@ -221,6 +221,31 @@ TEST(VpfController, RotationSideDoesNotChatter)
   }
 }
 
+TEST(VpfController, ObstacleSideFromTheGivenPeople)
+{
+  // A small thing dead ahead (its echo on the front sonar's axis) of a goal
+  // dead ahead: V_rot goes round it on the left (+1 for a tie). Told that a
+  // person stands 0.25 rad left of the axis there (overrideObstacleSide,
+  // hfr_run --side-truth), it goes round on the right; one on the right, or
+  // nobody near the echo, changes nothing.
+  auto sideWith = [](const std::vector<Vec2>& people, bool override) {
+    VpfController c(VpfParams(), robot());
+    if (override) c.overrideObstacleSide(people);
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::OBJECT, 1.0, 0.0);
+    const VpfOutput out = c.step(at(0.0, 0.0, 0.0, 0.0), Vec2(5.0, 0.0), p, 0.0);
+    EXPECT_EQ(out.vpf_case, VpfCase::OBSTACLE);
+    return out.terms.v_rot.y() > 0.0 ? 1 : -1;
+  };
+  const Vec2 left = 1.25 * Vec2(std::cos(0.25), std::sin(0.25));
+  const Vec2 right(left.x(), -left.y());
+  EXPECT_EQ(sideWith({}, false), 1);
+  EXPECT_EQ(sideWith({left}, true), -1);
+  EXPECT_EQ(sideWith({right}, true), 1);
+  EXPECT_EQ(sideWith({Vec2(-2.0, 3.0)}, true), 1);  // nobody within 0.8 m of the echo
+  EXPECT_EQ(sideWith({Vec2(-2.0, 3.0), left}, true), -1);  // the one near the echo
+}
+
 TEST(VpfController, VelocityLimits)
 {
   VpfParams params;
