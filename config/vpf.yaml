@@ -172,6 +172,18 @@ vpf:
     # a still person the paper's 46 (77): pushed off its line toward the
     # other person (docs/benchmark.md, "Twenty-second round").
     side_margin_m: 0.15
+    # Go round a small thing by where its echoes of the last 3 s put it in
+    # its cone (control::EchoHistory), not by the echo's bearing, which is
+    # its sonar's axis: a person standing left of the line looked dead ahead,
+    # and the robot went round them on their side, flipped and passed at
+    # 0.43 m (gen_0249_standing). Not for still people (fusion's memory). 18
+    # suites: human contacts 174 (141 runs) -> 167 (134), obstacle contacts
+    # 10 -> 7, time within 0.45 m 1.97 -> 1.90 % (lower on 13 of 18), success
+    # 0.990 -> 0.990; over 300 seeds standing_person 215 -> 260, the paper's
+    # scenario 224 -> 225, the others unchanged. The simulator's true side
+    # (hfr_run --side-truth) gives 1.81 % (docs/benchmark.md, "Twenty-fifth
+    # round").
+    side_from_echoes: true
   prediction:
     # Beyond the paper (control::PredictionParams): track the HUMAN echoes
     # in odom and, when the command would come within min_clearance_m of

@@ -113,6 +113,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   c.get("side_margin_m", p.compact_object.side_margin_m);
   c.get("side_half_angle_rad", p.compact_object.side_half_angle_rad);
   c.get("range_step_m", p.compact_object.range_step_m);
+  c.get("side_from_echoes", p.compact_object.side_from_echoes);
   c.finish();
 
   YamlReader w = r.child("prediction");

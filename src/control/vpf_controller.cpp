@@ -83,7 +83,8 @@ VpfController::VpfController(const VpfParams& params, const RobotConfig& robot)
     robot_(robot),
     stuck_detector_(params.stuck),
     follower_(params.stuck, robot.radius_m),
-    walkers_(params.prediction, robot.sonars)
+    walkers_(params.prediction, robot.sonars),
+    echoes_(robot.sonars)
 {
   const std::vector<std::string> problems = params_.validate(robot_);
   if (!problems.empty())
@@ -111,6 +112,7 @@ void VpfController::reset()
   was_moving_ = false;
   obstacle_side_.reset();
   human_side_.reset();
+  echoes_.reset();
   escapes_used_ = 0;
   escape_side_ = 0;
   turn_side_ = 0;
@@ -418,6 +420,12 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
     tracking_s_ = now_s;
     tracking_pending_ = true;
   }
+  if (params_.compact_object.side_from_echoes)
+  {
+    echoes_.record(state.pose, perception, now_s);
+    raw_range_m_.clear();
+    for (const ZoneReport& z : perception.zones) raw_range_m_.push_back(z.range_m);
+  }
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
   const Perception& p = params_.still_person_margin_m >= 0.0 ? stillPeopleAsObstacles(perception) : perception;
@@ -578,9 +586,23 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   omega = d.omega_rad_s;
 }
 
-double VpfController::sideBearing(const RobotState& state, const Detection& obstacle) const
+double VpfController::sideBearing(const RobotState& state, const Perception& perception,
+                                  const Detection& obstacle) const
 {
-  if (!has_side_people_) return obstacle.bearing_rad;
+  const std::size_t zone = static_cast<std::size_t>(obstacle.zone);
+  if (!has_side_people_)
+  {
+    // A small thing only: a wall's echoes are no one body, and the side
+    // along a wall is the goal's business. Not a still person either: they
+    // stopped where the robot saw them walk, so their echoes of the last
+    // seconds are of a moving body (person_stops_in_path passed 53 of 60
+    // seeds with them, 60 without).
+    if (!params_.compact_object.side_from_echoes || obstacle.zone < 0 || zone >= raw_range_m_.size() ||
+        !(raw_range_m_[zone] < INF) || perception.zones[zone].still_person ||
+        clusterSize(perception, zone) > params_.compact_object.max_zones)
+      return obstacle.bearing_rad;
+    return echoes_.bearing(state.pose, raw_range_m_[zone] * bearingUnit(obstacle.bearing_rad));
+  }
   // The echo is where the sonar saw it; a person's centre lies up to a body
   // radius behind it, and a small thing's margin (compact_object) put it nearer.
   const Vec2 echo = (obstacle.clearance_m + robot_.radius_m) * bearingUnit(obstacle.bearing_rad);
@@ -660,7 +682,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     if (now_s < escape_until_s_ && params_.stuck.escape_until_progress && escape_side_ != 0)
       obstacle_side_.force(now_s, escape_side_);
     else
-      side = obstacle_side_.select(now_s, sideBearing(state, obstacle), goal_local, f.rotation_hysteresis,
+      side = obstacle_side_.select(now_s, sideBearing(state, perception, obstacle), goal_local, f.rotation_hysteresis,
                                    f.rotation_side_memory_s);
     t.v_rep = out.gnron_scale * repulsiveVelocity(f.obstacle_gain, obstacle.clearance_m, obstacle.bearing_rad,
                                                   f.obstacle_decay_m, f.min_distance_m);  // V_rep, eq. 8

@@ -9,6 +9,7 @@
 #include "human_friendly_robot/common/perception.h"
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/control/boundary_follower.h"
+#include "human_friendly_robot/control/echo_history.h"
 #include "human_friendly_robot/control/vpf_params.h"
 
 #include <cstdint>
@@ -183,9 +184,11 @@ private:
   /// @p person (LimitParams::turn_away_from_human); kept while V_sum stays
   /// behind.
   double turnBehind(double turn_rad, const Detection& person);
-  /// The bearing V_rot's side is chosen by: @p obstacle's, or with
-  /// overrideObstacleSide() that of the given person nearest its echo.
-  double sideBearing(const RobotState& state, const Detection& obstacle) const;
+  /// The bearing V_rot's side is chosen by: @p obstacle's; for a small
+  /// thing with CompactObjectParams::side_from_echoes, where in its cone the
+  /// recorded echoes put it; with overrideObstacleSide(), that of the given
+  /// person nearest its echo.
+  double sideBearing(const RobotState& state, const Perception& perception, const Detection& obstacle) const;
   /// The step after every refusal check passed: goal tolerance, eq. 11, limits.
   VpfOutput move(VpfOutput out, const RobotState& state, const Vec2& goal, const Perception& perception,
                  double now_s);
@@ -271,6 +274,8 @@ private:
   bool has_walker_override_ = false;
   std::vector<Vec2> side_people_;              ///< overrideObstacleSide()
   bool has_side_people_ = false;
+  EchoHistory echoes_;                         ///< CompactObjectParams::side_from_echoes
+  std::vector<double> raw_range_m_;            ///< this step's zone ranges before any margin (scratch)
 
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
   std::vector<Detection> obstacles_;  ///< every obstacle in A1 (scratch, field.opposite_obstacle_min_rad)

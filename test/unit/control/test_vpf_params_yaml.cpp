@@ -34,7 +34,7 @@ vpf:
              obstacle_stop_for_people: false}
   stuck: {oscillation_flips: 8, escape_enabled: false, follow_jump_m: 0.4}
   gnron: {exponent: 1.5}
-  compact_object: {margin_m: 0.3, max_zones: 3, side_margin_m: 0.1, side_half_angle_rad: 1.7}
+  compact_object: {margin_m: 0.3, max_zones: 3, side_margin_m: 0.1, side_half_angle_rad: 1.7, side_from_echoes: true}
   prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7,
                arrived_only: true, fit_min_s: 0.7, max_fit_rms_m: 0.05, fit_trim_sigma: 3.5, dodge_range_m: 0.9,
                restart_keep_s: 1.2, restart_believed_s: 0.8}
@@ -69,6 +69,7 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.compact_object.side_margin_m, 0.1, EQ_TOL);
   EXPECT_NEAR(p.compact_object.side_half_angle_rad, 1.7, EQ_TOL);
   EXPECT_NEAR(p.compact_object.range_step_m, 0.6, EQ_TOL);  // default kept
+  EXPECT_TRUE(p.compact_object.side_from_echoes);
   EXPECT_TRUE(p.prediction.enabled);
   EXPECT_NEAR(p.prediction.horizon_s, 2.5, EQ_TOL);
   EXPECT_NEAR(p.prediction.min_clearance_m, 0.3, EQ_TOL);
