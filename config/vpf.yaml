@@ -176,7 +176,7 @@ vpf:
     # its cone (control::EchoHistory), not by the echo's bearing, which is
     # its sonar's axis: a person standing left of the line looked dead ahead,
     # and the robot went round them on their side, flipped and passed at
-    # 0.43 m (gen_0249_standing). Not for still people (fusion's memory). 18
+    # 0.43 m (gen_0249_standing). Not for what fusion decided HUMAN. 18
     # suites: human contacts 174 (141 runs) -> 167 (134), obstacle contacts
     # 10 -> 7, time within 0.45 m 1.97 -> 1.90 % (lower on 13 of 18), success
     # 0.990 -> 0.990; over 300 seeds standing_person 215 -> 260, the paper's

@@ -423,8 +423,12 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
   if (params_.compact_object.side_from_echoes)
   {
     echoes_.record(state.pose, perception, now_s);
+    // Fusion's HUMAN zones (still people too) are none of EchoHistory's
+    // standing bodies: a still person stopped where the robot saw them walk,
+    // so their last seconds of echoes are of a moving body
+    // (person_stops_in_path passed 53 of 60 seeds with them, 60 without).
     raw_range_m_.clear();
-    for (const ZoneReport& z : perception.zones) raw_range_m_.push_back(z.range_m);
+    for (const ZoneReport& z : perception.zones) raw_range_m_.push_back(z.decision == ZoneClass::HUMAN ? INF : z.range_m);
   }
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
@@ -593,13 +597,9 @@ double VpfController::sideBearing(const RobotState& state, const Perception& per
   if (!has_side_people_)
   {
     // A small thing only: a wall's echoes are no one body, and the side
-    // along a wall is the goal's business. Not a still person either: they
-    // stopped where the robot saw them walk, so their echoes of the last
-    // seconds are of a moving body (person_stops_in_path passed 53 of 60
-    // seeds with them, 60 without).
+    // along a wall is the goal's business.
     if (!params_.compact_object.side_from_echoes || obstacle.zone < 0 || zone >= raw_range_m_.size() ||
-        !(raw_range_m_[zone] < INF) || perception.zones[zone].still_person ||
-        clusterSize(perception, zone) > params_.compact_object.max_zones)
+        !(raw_range_m_[zone] < INF) || clusterSize(perception, zone) > params_.compact_object.max_zones)
       return obstacle.bearing_rad;
     return echoes_.bearing(state.pose, raw_range_m_[zone] * bearingUnit(obstacle.bearing_rad));
   }

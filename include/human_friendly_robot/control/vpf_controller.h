@@ -275,7 +275,7 @@ private:
   std::vector<Vec2> side_people_;              ///< overrideObstacleSide()
   bool has_side_people_ = false;
   EchoHistory echoes_;                         ///< CompactObjectParams::side_from_echoes
-  std::vector<double> raw_range_m_;            ///< this step's zone ranges before any margin (scratch)
+  std::vector<double> raw_range_m_;            ///< this step's zone ranges before any margin, +inf if HUMAN (scratch)
 
   std::vector<Detection> humans_;  ///< distinct humans in A0 (scratch, sized once)
   std::vector<Detection> obstacles_;  ///< every obstacle in A1 (scratch, field.opposite_obstacle_min_rad)

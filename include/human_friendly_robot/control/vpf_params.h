@@ -52,9 +52,9 @@ struct CompactObjectParams
   /// >= half_angle_rad while side_margin_m > 0; 1.6 takes in the side sonars.
   double side_half_angle_rad = 1.6;
   double range_step_m = 0.6;      ///< neighbouring echoes further apart than this [m] are separate things, > 0
-  /// V_rot goes round a small thing (at most max_zones echo zones) by where
-  /// its recent echoes put it in its cone (control::EchoHistory), not by
-  /// the echo's bearing, which is its sonar's axis.
+  /// V_rot goes round a small thing (at most max_zones echo zones, not
+  /// decided HUMAN) by where its recent echoes put it in its cone
+  /// (control::EchoHistory), not by the echo's bearing, which is its sonar's axis.
   bool side_from_echoes = false;
 
   /// Every problem with the values; empty when valid.
