@@ -41,6 +41,9 @@ double EchoHistory::bearing(const Pose2& pose, const Vec2& echo_base_m) const
   const double own = std::atan2(echo_base_m.y(), echo_base_m.x());
   const Vec2 echo = pose.toParent(echo_base_m);
   const double range = echo_base_m.norm(), centre = pose.yaw_rad + own;
+  cluster_.clear();
+  for (const Echo& e : echoes_)
+    if ((e.point_m - echo).norm() <= CLUSTER_M) cluster_.push_back(&e);
   // The best candidate on each side (the echo's own bearing counts for both).
   double best_cost[2] = {INF, INF}, best_rad[2] = {centre, centre};
   for (int k = -CANDIDATES_PER_SIDE; k <= CANDIDATES_PER_SIDE; ++k)
@@ -48,9 +51,9 @@ double EchoHistory::bearing(const Pose2& pose, const Vec2& echo_base_m) const
     const double b = centre + k * CANDIDATE_STEP_RAD;
     const Vec2 body = pose.position() + (range + BODY_RADIUS_M) * Vec2(std::cos(b), std::sin(b));
     double cost = 0.0;
-    for (const Echo& e : echoes_)
+    for (const Echo* c : cluster_)
     {
-      if ((e.point_m - echo).norm() > CLUSTER_M) continue;
+      const Echo& e = *c;
       const Vec2 d = body - e.sonar_m;
       const double dist = d.norm();
       const double off = std::fabs(angleDiff(std::atan2(d.y(), d.x()), e.yaw_rad));

@@ -56,6 +56,7 @@ private:
   };
   std::vector<SonarConfig> sonars_;
   std::vector<Echo> echoes_;
+  mutable std::vector<const Echo*> cluster_;  ///< bearing()'s echoes near the given one (scratch)
 };
 
 }  // namespace hfr::control
