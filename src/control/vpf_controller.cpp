@@ -428,7 +428,8 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
     // so their last seconds of echoes are of a moving body
     // (person_stops_in_path passed 53 of 60 seeds with them, 60 without).
     raw_range_m_.clear();
-    for (const ZoneReport& z : perception.zones) raw_range_m_.push_back(z.decision == ZoneClass::HUMAN ? INF : z.range_m);
+    for (const ZoneReport& z : perception.zones)
+      raw_range_m_.push_back(z.decision == ZoneClass::HUMAN ? INF : z.range_m);
   }
   if (stuck_stopped_) return stop(out, NavStatus::STOPPED, StopReason::STUCK, now_s);
   if (!params_.human_priority) return move(out, state, goal, withoutHumans(perception), now_s);
@@ -682,8 +683,8 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     if (now_s < escape_until_s_ && params_.stuck.escape_until_progress && escape_side_ != 0)
       obstacle_side_.force(now_s, escape_side_);
     else
-      side = obstacle_side_.select(now_s, sideBearing(state, perception, obstacle), goal_local, f.rotation_hysteresis,
-                                   f.rotation_side_memory_s);
+      side = obstacle_side_.select(now_s, sideBearing(state, perception, obstacle), goal_local,
+                                   f.rotation_hysteresis, f.rotation_side_memory_s);
     t.v_rep = out.gnron_scale * repulsiveVelocity(f.obstacle_gain, obstacle.clearance_m, obstacle.bearing_rad,
                                                   f.obstacle_decay_m, f.min_distance_m);  // V_rep, eq. 8
     if (opposite.valid)  // the other side of the gap (field.opposite_obstacle_min_rad)
