@@ -95,6 +95,7 @@ std::vector<std::string> SimParams::validate() const
         "contact_release_m: must be > contact_margin_m", e);
   check(nonNegative(stall_speed_m_s), "stall_speed_m_s: must be >= 0", e);
   check(positive(near_human_m), "near_human_m: must be > 0", e);
+  check(nonNegative(approach_speed_m_s), "approach_speed_m_s: must be >= 0", e);
   return e;
 }
 

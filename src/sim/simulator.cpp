@@ -164,22 +164,31 @@ void Simulator::updateMetrics(double dt_s, const Vec2& before_m)
 
   // Contact events with hysteresis: touch (gap <= margin) starts one, a gap
   // beyond contact_release_m ends it; a long push is one event, not many.
+  // Returns whether an event began.
   auto contact = [this](char& state, double gap, int& counter) {
     if (!state && gap <= params_.contact_margin_m)
     {
       state = 1;
       ++counter;
+      return true;
     }
-    else if (state && gap > params_.contact_release_m)
-      state = 0;
+    if (state && gap > params_.contact_release_m) state = 0;
+    return false;
   };
+  // The wheels' velocity, not the motion: a robot pushed by one person into
+  // another did not drive into them.
+  const double yaw = robot_.pose().yaw_rad;
+  const Vec2 robot_velocity = robot_.linearSpeed() * Vec2(std::cos(yaw), std::sin(yaw));
   double nearest_human = NO_HIT;
   for (size_t i = 0; i < world_.humans().size(); ++i)
   {
     const HumanState& h = world_.humans()[i];
-    const double gap = (c - h.position_m).norm() - rr - h.radius_m;
+    const Vec2 to_human = h.position_m - c;
+    const double gap = to_human.norm() - rr - h.radius_m;
     nearest_human = std::min(nearest_human, gap);
-    contact(human_contact_[i], gap, m.human_contacts);
+    if (contact(human_contact_[i], gap, m.human_contacts) &&
+        robot_velocity.dot(to_human.normalized()) > params_.approach_speed_m_s)
+      ++m.human_contacts_robot_approaching;
   }
   m.min_human_clearance_m = std::min(m.min_human_clearance_m, std::max(0.0, nearest_human));
   if (nearest_human < params_.near_human_m) m.time_within_0_45m_of_human_s += dt_s;

@@ -121,9 +121,40 @@ TEST(Contact, HumanWalkingIntoTheRobotIsOneContactAndNoOverlap)
     worst_overlap = std::min(worst_overlap, gap);
   }
   EXPECT_EQ(sim.metrics().human_contacts, 1);
+  EXPECT_EQ(sim.metrics().human_contacts_robot_approaching, 0) << "the person walked into a robot that stood";
   EXPECT_NEAR(sim.metrics().min_human_clearance_m, 0.0, 1e-9);
   EXPECT_GE(worst_overlap, -PENETRATION_M) << "the robot is pushed, never inside the person";
   EXPECT_GT(sim.metrics().time_within_0_45m_of_human_s, 0.0);
+}
+
+TEST(Contact, DrivingIntoAStandingPersonIsTheRobotsContact)
+{
+  Scenario s = base();
+  HumanSpec h;
+  h.start_m = Vec2(1.6, 3.0);  // 0.15 m ahead of the robot's front
+  h.speed_m_s = 0.0;
+  s.humans.push_back(h);
+  Simulator sim(s, RobotConfig::reference());
+  driveFor(sim, 2.0, 2.0, 2.0);  // 0.1 m/s: the slowest approach is the hardest to see
+  driveFor(sim, 1.0, -6.0, -6.0);  // back off beyond the release gap
+  driveFor(sim, 3.0, 6.0, 6.0);
+  EXPECT_EQ(sim.metrics().human_contacts, 2);
+  EXPECT_EQ(sim.metrics().human_contacts_robot_approaching, 2);
+}
+
+TEST(Contact, APersonWalkingIntoARobotThatBacksAwayIsNotTheRobots)
+{
+  Scenario s = base();
+  s.robot_start = Pose2{3.0, 3.0, 0.0};
+  HumanSpec h;
+  h.start_m = Vec2(5.0, 3.0);
+  h.speed_m_s = 0.8;
+  h.waypoints_m = {Vec2(1.5, 3.0)};
+  s.humans.push_back(h);
+  Simulator sim(s, RobotConfig::reference());
+  driveFor(sim, 4.0, -4.0, -4.0);  // backing off at 0.2 m/s, the person at 0.8
+  EXPECT_EQ(sim.metrics().human_contacts, 1);
+  EXPECT_EQ(sim.metrics().human_contacts_robot_approaching, 0);
 }
 
 TEST(Humans, ScriptedWalkerPausesAndLoops)
