@@ -133,7 +133,7 @@ std::string toJson(const RunResult& r)
   s += ", \"sim_time_s\": " + num(m.sim_time_s);
   s += ", \"path_length_m\": " + num(m.path_length_m);
   s += ", \"human_contacts\": " + std::to_string(m.human_contacts);
-  s += ", \"human_contacts_robot_approaching\": " + std::to_string(m.human_contacts_robot_approaching);
+  s += ", \"human_contacts_by_robot\": " + std::to_string(m.human_contacts_by_robot);
   s += ", \"obstacle_contacts\": " + std::to_string(m.obstacle_contacts);
   s += ", \"min_human_clearance_m\": " + num(m.min_human_clearance_m);
   s += ", \"min_obstacle_clearance_m\": " + num(m.min_obstacle_clearance_m);

@@ -188,7 +188,7 @@ void Simulator::updateMetrics(double dt_s, const Vec2& before_m)
     nearest_human = std::min(nearest_human, gap);
     if (contact(human_contact_[i], gap, m.human_contacts) &&
         robot_velocity.dot(to_human.normalized()) > params_.approach_speed_m_s)
-      ++m.human_contacts_robot_approaching;
+      ++m.human_contacts_by_robot;
   }
   m.min_human_clearance_m = std::min(m.min_human_clearance_m, std::max(0.0, nearest_human));
   if (nearest_human < params_.near_human_m) m.time_within_0_45m_of_human_s += dt_s;

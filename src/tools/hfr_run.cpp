@@ -97,7 +97,7 @@ struct Totals
   int runs = 0;
   int reached = 0;
   int human_contacts = 0;
-  int human_contacts_robot_approaching = 0;
+  int human_contacts_by_robot = 0;
   int obstacle_contacts = 0;
   int runs_with_human_contact = 0;
   double min_human_clearance_m = std::numeric_limits<double>::infinity();
@@ -453,7 +453,7 @@ int main(int argc, char** argv)
       ++tot.runs;
       tot.reached += m.reached_goal;
       tot.human_contacts += m.human_contacts;
-      tot.human_contacts_robot_approaching += m.human_contacts_robot_approaching;
+      tot.human_contacts_by_robot += m.human_contacts_by_robot;
       tot.obstacle_contacts += m.obstacle_contacts;
       tot.runs_with_human_contact += m.human_contacts > 0;
       if (std::isfinite(m.min_human_clearance_m))
@@ -510,7 +510,7 @@ int main(int argc, char** argv)
     std::printf("summary (%s, %d runs): success %.3f, human contacts %d (in %d runs; the robot approaching in %d),\n"
                 "  obstacle contacts %d,",
                 o.controller.c_str(), tot.runs, static_cast<double>(tot.reached) / tot.runs, tot.human_contacts,
-                tot.runs_with_human_contact, tot.human_contacts_robot_approaching, tot.obstacle_contacts);
+                tot.runs_with_human_contact, tot.human_contacts_by_robot, tot.obstacle_contacts);
     std::printf(" min human clearance %.3f m (mean of per-run minima %.3f m), time within 0.45 m %.2f %%,\n",
                 std::isfinite(tot.min_human_clearance_m) ? tot.min_human_clearance_m : 0.0,
                 tot.runs_with_human > 0 ? tot.sum_min_human_clearance_m / tot.runs_with_human : 0.0,

@@ -24,8 +24,9 @@ struct RunMetrics
   int human_contacts = 0;             ///< contact events (touch, then separate by contact_release_m) with humans
   /// Of those, the events the robot drove into: as each began, its wheels
   /// drove it toward the person faster than SimParams::approach_speed_m_s.
-  /// The others are a person walking into a robot that stood or moved away.
-  int human_contacts_robot_approaching = 0;
+  /// The others are a person walking into a robot that stood, turned, crept
+  /// or drove away.
+  int human_contacts_by_robot = 0;
   int obstacle_contacts = 0;          ///< contact events with obstacles and walls
   double min_human_clearance_m = std::numeric_limits<double>::infinity();     ///< [m], >= 0
   double min_obstacle_clearance_m = std::numeric_limits<double>::infinity();  ///< obstacles and walls [m], >= 0

@@ -98,9 +98,10 @@ struct SimParams
   double contact_release_m = 0.01;        ///< a contact ends when the gap exceeds this [m], > contact_margin_m
   double stall_speed_m_s = 0.02;          ///< slower than this (before the goal) counts as stalled [m/s], >= 0
   double near_human_m = 0.45;             ///< surface gap for time_within_0_45m_of_human_s [m], > 0
-  /// A human contact is also the robot's (RunMetrics::human_contacts_robot_approaching)
-  /// when, as it began, its wheels drove it toward the person faster than this [m/s], >= 0.
-  double approach_speed_m_s = 0.02;
+  /// A human contact is the robot's (RunMetrics::human_contacts_by_robot) when,
+  /// as it began, its wheels drove it toward the person faster than this
+  /// [m/s], >= 0: more than the creep of a robot braking or turning on the spot.
+  double approach_speed_m_s = 0.1;
   int64_t trajectory_period_us = 50000;   ///< trajectory sample period (renderer trail) [us], a multiple of tick_us
 
   std::vector<std::string> validate() const;

@@ -172,7 +172,7 @@ TEST(Results, JsonHasTheDesignFieldsInOrder)
   EXPECT_EQ(toJson(r),
             "{\"scenario\": \"two_humans_one_wall\", \"seed\": 7, \"mode\": \"stack\", \"reached_goal\": true, "
             "\"time_to_goal_s\": 14.2, \"sim_time_s\": 14.2, \"path_length_m\": 7.9, \"human_contacts\": 0, "
-            "\"human_contacts_robot_approaching\": 0, \"obstacle_contacts\": 0, \"min_human_clearance_m\": 0.61, \"min_obstacle_clearance_m\": 0.12, "
+            "\"human_contacts_by_robot\": 0, \"obstacle_contacts\": 0, \"min_human_clearance_m\": 0.61, \"min_obstacle_clearance_m\": 0.12, "
             "\"time_within_0_45m_of_human_s\": 0, \"max_stall_s\": 0.4, "
             "\"detection\": {\"zone_frames\": 4000, \"tp\": 310, \"fp\": 4, \"fn\": 2, \"tn\": 3684}, "
             "\"latency_ms\": {\"p50\": 0.2, \"p99\": 0.6, \"max\": 1.1}, \"wall_time_s\": 0.01, \"passed\": true, "

@@ -121,7 +121,7 @@ TEST(Contact, HumanWalkingIntoTheRobotIsOneContactAndNoOverlap)
     worst_overlap = std::min(worst_overlap, gap);
   }
   EXPECT_EQ(sim.metrics().human_contacts, 1);
-  EXPECT_EQ(sim.metrics().human_contacts_robot_approaching, 0) << "the person walked into a robot that stood";
+  EXPECT_EQ(sim.metrics().human_contacts_by_robot, 0) << "the person walked into a robot that stood";
   EXPECT_NEAR(sim.metrics().min_human_clearance_m, 0.0, 1e-9);
   EXPECT_GE(worst_overlap, -PENETRATION_M) << "the robot is pushed, never inside the person";
   EXPECT_GT(sim.metrics().time_within_0_45m_of_human_s, 0.0);
@@ -135,11 +135,11 @@ TEST(Contact, DrivingIntoAStandingPersonIsTheRobotsContact)
   h.speed_m_s = 0.0;
   s.humans.push_back(h);
   Simulator sim(s, RobotConfig::reference());
-  driveFor(sim, 2.0, 2.0, 2.0);  // 0.1 m/s: the slowest approach is the hardest to see
+  driveFor(sim, 2.0, 3.0, 3.0);  // 0.15 m/s
   driveFor(sim, 1.0, -6.0, -6.0);  // back off beyond the release gap
   driveFor(sim, 3.0, 6.0, 6.0);
   EXPECT_EQ(sim.metrics().human_contacts, 2);
-  EXPECT_EQ(sim.metrics().human_contacts_robot_approaching, 2);
+  EXPECT_EQ(sim.metrics().human_contacts_by_robot, 2);
 }
 
 TEST(Contact, APersonWalkingIntoARobotThatBacksAwayIsNotTheRobots)
@@ -154,7 +154,24 @@ TEST(Contact, APersonWalkingIntoARobotThatBacksAwayIsNotTheRobots)
   Simulator sim(s, RobotConfig::reference());
   driveFor(sim, 4.0, -4.0, -4.0);  // backing off at 0.2 m/s, the person at 0.8
   EXPECT_EQ(sim.metrics().human_contacts, 1);
-  EXPECT_EQ(sim.metrics().human_contacts_robot_approaching, 0);
+  EXPECT_EQ(sim.metrics().human_contacts_by_robot, 0);
+}
+
+TEST(Contact, HeadOnARobotThatDrivesMadeTheContactOneThatCreepsDidNot)
+{
+  for (const double wheel_rad_s : {6.0, 1.0})  // 0.3 / 0.05 m/s
+  {
+    Scenario s = base();
+    HumanSpec h;
+    h.start_m = Vec2(3.0, 3.0);
+    h.speed_m_s = 0.8;
+    h.waypoints_m = {Vec2(0.5, 3.0)};
+    s.humans.push_back(h);
+    Simulator sim(s, RobotConfig::reference());
+    driveFor(sim, 4.0, wheel_rad_s, wheel_rad_s);
+    EXPECT_EQ(sim.metrics().human_contacts, 1) << wheel_rad_s;
+    EXPECT_EQ(sim.metrics().human_contacts_by_robot, wheel_rad_s > 2.0 ? 1 : 0) << wheel_rad_s;
+  }
 }
 
 TEST(Humans, ScriptedWalkerPausesAndLoops)
