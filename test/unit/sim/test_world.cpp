@@ -27,6 +27,18 @@ Scenario base()
   return s;
 }
 
+// base() with one scripted person walking from @p from_m to @p to_m (standing at speed 0).
+Scenario withPerson(const Vec2& from_m, double speed_m_s, const Vec2& to_m)
+{
+  Scenario s = base();
+  HumanSpec h;
+  h.start_m = from_m;
+  h.speed_m_s = speed_m_s;
+  if (speed_m_s > 0.0) h.waypoints_m = {to_m};
+  s.humans.push_back(h);
+  return s;
+}
+
 ObstacleSpec box(const Vec2& c, const Vec2& size)
 {
   ObstacleSpec o;
@@ -129,12 +141,8 @@ TEST(Contact, HumanWalkingIntoTheRobotIsOneContactAndNoOverlap)
 
 TEST(Contact, DrivingIntoAStandingPersonIsTheRobotsContact)
 {
-  Scenario s = base();
-  HumanSpec h;
-  h.start_m = Vec2(1.6, 3.0);  // 0.15 m ahead of the robot's front
-  h.speed_m_s = 0.0;
-  s.humans.push_back(h);
-  Simulator sim(s, RobotConfig::reference());
+  const Vec2 ahead(1.6, 3.0);  // 0.15 m ahead of the robot's front
+  Simulator sim(withPerson(ahead, 0.0, ahead), RobotConfig::reference());
   driveFor(sim, 2.0, 3.0, 3.0);  // 0.15 m/s
   driveFor(sim, 1.0, -6.0, -6.0);  // back off beyond the release gap
   driveFor(sim, 3.0, 6.0, 6.0);
@@ -144,13 +152,8 @@ TEST(Contact, DrivingIntoAStandingPersonIsTheRobotsContact)
 
 TEST(Contact, APersonWalkingIntoARobotThatBacksAwayIsNotTheRobots)
 {
-  Scenario s = base();
+  Scenario s = withPerson(Vec2(5.0, 3.0), 0.8, Vec2(1.5, 3.0));
   s.robot_start = Pose2{3.0, 3.0, 0.0};
-  HumanSpec h;
-  h.start_m = Vec2(5.0, 3.0);
-  h.speed_m_s = 0.8;
-  h.waypoints_m = {Vec2(1.5, 3.0)};
-  s.humans.push_back(h);
   Simulator sim(s, RobotConfig::reference());
   driveFor(sim, 4.0, -4.0, -4.0);  // backing off at 0.2 m/s, the person at 0.8
   EXPECT_EQ(sim.metrics().human_contacts, 1);
@@ -161,13 +164,7 @@ TEST(Contact, HeadOnARobotThatDrivesMadeTheContactOneThatCreepsDidNot)
 {
   for (const double wheel_rad_s : {6.0, 1.0})  // 0.3 / 0.05 m/s
   {
-    Scenario s = base();
-    HumanSpec h;
-    h.start_m = Vec2(3.0, 3.0);
-    h.speed_m_s = 0.8;
-    h.waypoints_m = {Vec2(0.5, 3.0)};
-    s.humans.push_back(h);
-    Simulator sim(s, RobotConfig::reference());
+    Simulator sim(withPerson(Vec2(3.0, 3.0), 0.8, Vec2(0.5, 3.0)), RobotConfig::reference());
     driveFor(sim, 4.0, wheel_rad_s, wheel_rad_s);
     EXPECT_EQ(sim.metrics().human_contacts, 1) << wheel_rad_s;
     EXPECT_EQ(sim.metrics().human_contacts_by_robot, wheel_rad_s > 2.0 ? 1 : 0) << wheel_rad_s;
