@@ -507,7 +507,7 @@ int main(int argc, char** argv)
   }
   if (tot.runs > 0)
   {
-    std::printf("summary (%s, %d runs): success %.3f, human contacts %d (in %d runs; the robot approaching in %d),\n"
+    std::printf("summary (%s, %d runs): success %.3f, human contacts %d (in %d runs; %d driven into by the robot),\n"
                 "  obstacle contacts %d,",
                 o.controller.c_str(), tot.runs, static_cast<double>(tot.reached) / tot.runs, tot.human_contacts,
                 tot.runs_with_human_contact, tot.human_contacts_by_robot, tot.obstacle_contacts);
