@@ -220,3 +220,15 @@ vpf:
     min_clearance_m: 0.5
     horizon_s: 4.0
     dodge_range_m: 0.8
+    # The dodge's replacement may back away at up to 0.6 m/s (the wheels'
+    # limit; the VPF itself drives forward only): from a walker within 0.8 m
+    # the way out of their path is often behind. 18 suites (seeds 2024, 99,
+    # 7, 11, 2025, 31337, 1-6, 101-106): human contacts 167 (134 runs) ->
+    # 132 (103), fewer on 14 of 18; obstacle contacts 7 -> 5; time within
+    # 0.45 m 1.90 -> 1.84 %; success 0.990 -> 0.989. 0.3 / 0.4 / 0.5 m/s:
+    # 171 (118) / 148 (112) / 146 (114) contacts. Over 300 seeds the paper's
+    # scenario 225 -> 214, head_on_corridor 298 -> 300, heat_decoy 298 ->
+    # 299, the rest unchanged; only while a walker ahead closes on the robot:
+    # the paper's 222, but 135 (114) contacts and 1.95 % (docs/benchmark.md,
+    # "Twenty-sixth round").
+    max_reverse_speed_m_s: 0.6

@@ -143,6 +143,8 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("min_static_clearance_m", q.min_static_clearance_m);
   w.get("speed_samples", q.speed_samples);
   w.get("turn_samples", q.turn_samples);
+  w.get("max_reverse_speed_m_s", q.max_reverse_speed_m_s);
+  w.get("reverse_samples", q.reverse_samples);
   w.finish();
 
   r.finish();

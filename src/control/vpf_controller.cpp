@@ -357,7 +357,10 @@ void VpfController::limitCommand(const RobotState& state, double now_s, double& 
   }
   v = ramp(v, prev_v, l.max_accel_m_s2, l.max_decel_m_s2, dt);
   omega = ramp(omega, prev_omega, l.max_angular_accel_rad_s2, l.max_angular_accel_rad_s2, dt);
-  v = clamp(v, -l.max_reverse_speed_m_s, l.max_speed_m_s);
+  // Only the dodge asks for more reverse than the VPF may (prediction.max_reverse_speed_m_s).
+  const double reverse =
+      std::max(l.max_reverse_speed_m_s, predicting() ? params_.prediction.max_reverse_speed_m_s : 0.0);
+  v = clamp(v, -reverse, l.max_speed_m_s);
   omega = clamp(omega, -l.max_angular_speed_rad_s, l.max_angular_speed_rad_s);
 }
 

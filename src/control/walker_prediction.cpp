@@ -57,6 +57,9 @@ std::vector<std::string> PredictionParams::validate() const
     e.push_back("min_static_clearance_m must be >= 0 m");
   if (speed_samples < 2 || speed_samples > 50) e.push_back("speed_samples must be in [2, 50]");
   if (turn_samples < 2 || turn_samples > 50) e.push_back("turn_samples must be in [2, 50]");
+  if (!(std::isfinite(max_reverse_speed_m_s) && max_reverse_speed_m_s >= 0.0 && max_reverse_speed_m_s <= 2.0))
+    e.push_back("max_reverse_speed_m_s must be in [0, 2] m/s");
+  if (reverse_samples < 1 || reverse_samples > 50) e.push_back("reverse_samples must be in [1, 50]");
   return e;
 }
 
@@ -493,10 +496,13 @@ DodgeChoice chooseCommand(const PredictionParams& params, const LimitParams& lim
   const double v_max = std::max(0.0, std::min(limits.max_speed_m_s, max_forward_m_s));
   double best_cost = INF, best_clearance = -INF;
   DodgeChoice nearest = kept, safest = kept;
-  for (int i = 0; i < params.speed_samples; ++i)
+  // Negative i: backing away (max_reverse_speed_m_s).
+  const int first = params.max_reverse_speed_m_s > 0.0 ? -params.reverse_samples : 0;
+  for (int i = first; i < params.speed_samples; ++i)
     for (int j = 0; j < params.turn_samples; ++j)
     {
-      const double v = v_max * i / (params.speed_samples - 1);
+      const double v = i >= 0 ? v_max * i / (params.speed_samples - 1)
+                              : params.max_reverse_speed_m_s * i / params.reverse_samples;
       const double omega = limits.max_angular_speed_rad_s * (2.0 * j / (params.turn_samples - 1) - 1.0);
       const PredictedClearance c =
           predictClearance(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v, omega, scene);

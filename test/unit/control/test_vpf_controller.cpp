@@ -1075,6 +1075,30 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
   EXPECT_EQ(b.omega_rad_s, off.omega_rad_s);
 }
 
+TEST(VpfController, TheDodgeBacksAwayOnlyWithPredictionsReverseSpeed)
+{
+  // A walker 0.9 m ahead walking at the robot at 0.8 m/s between two walls
+  // 0.25 m from its sides: forward it cannot get clear, backing away it can.
+  const Vec2 goal(6.0, 0.0);
+  const std::vector<WalkerTrack> walker{WalkerTrack{Vec2(0.9, 0.0), Vec2(-0.8, 0.0), -INF, INF}};
+  auto command = [&](double reverse_m_s) {
+    VpfParams params;
+    params.prediction.enabled = true;
+    params.prediction.max_reverse_speed_m_s = reverse_m_s;
+    VpfController c(params, robot());
+    c.overrideWalkers(walker);
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, 0.9 - VpfParams{}.prediction.body_radius_m, 0.0);
+    put(p, hfr::ZoneClass::OBJECT, robot().radius_m + 0.25, PI / 2.0);
+    put(p, hfr::ZoneClass::OBJECT, robot().radius_m + 0.25, -PI / 2.0);
+    return c.step(at(0.0, 0.0, 0.0, 0.0), goal, p, 0.0);
+  };
+  EXPECT_GE(command(0.0).v_m_s, 0.0);
+  const VpfOutput back = command(0.6);
+  EXPECT_TRUE(back.dodging);
+  EXPECT_LT(back.v_m_s, 0.0);  // the first step of the ramp (1 m/s^2)
+}
+
 TEST(VpfController, TheWalkerTrackerTakesAFramesEchoesAfterItsCommand)
 {
   // step() leaves the frame's HUMAN echoes to track(), so that the tracker's

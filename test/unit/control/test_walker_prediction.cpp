@@ -38,12 +38,16 @@ TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
   p.step_s = 4.0;  // longer than the horizon
   p.speed_samples = 1;
   p.body_radius_m = std::nan("");
+  p.max_reverse_speed_m_s = -0.1;
+  p.reverse_samples = 0;
   const std::vector<std::string> e = p.validate();
-  ASSERT_EQ(e.size(), 4u);
+  ASSERT_EQ(e.size(), 6u);
   EXPECT_EQ(e[0], "alpha must be in (0, 1]");
   EXPECT_EQ(e[1], "body_radius_m must be >= 0 m");
   EXPECT_EQ(e[2], "step_s must be in (0, horizon_s]");
   EXPECT_EQ(e[3], "speed_samples must be in [2, 50]");
+  EXPECT_EQ(e[4], "max_reverse_speed_m_s must be in [0, 2] m/s");
+  EXPECT_EQ(e[5], "reverse_samples must be in [1, 50]");
 }
 
 TEST(PredictionParams, TheFitsValuesAreChecked)
@@ -403,6 +407,27 @@ TEST(ChooseCommand, KeepsAClearCommandAndReplacesOneIntoAWalkersPath)
   EXPECT_FALSE(keep.changed);
   EXPECT_EQ(keep.v_m_s, 0.5);
   EXPECT_EQ(keep.omega_rad_s, 0.0);
+}
+
+TEST(ChooseCommand, BacksAwayFromAWalkerHeadOnOnlyWhenAllowed)
+{
+  // Someone 0.9 m ahead walking at the robot at 0.8 m/s, walls 0.45 m to
+  // either side: no forward arc keeps 0.35 m from them, backing away does.
+  PredictionParams params;
+  PredictionScene scene;
+  scene.walker_positions = {Vec2(0.9, 0.0)};
+  scene.walker_velocities = {Vec2(-0.8, 0.0)};
+  for (int k = -10; k <= 10; ++k)
+    for (const double side : {-0.45, 0.45}) scene.statics.push_back(Vec2(0.1 * k, side));
+  const DodgeChoice forward = chooseCommand(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.3, 0.0, 0.5, scene);
+  EXPECT_GE(forward.v_m_s, 0.0);
+  EXPECT_LT(forward.clearance_m, params.min_clearance_m);
+  params.max_reverse_speed_m_s = 0.6;
+  const DodgeChoice back = chooseCommand(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.3, 0.0, 0.5, scene);
+  EXPECT_TRUE(back.changed);
+  EXPECT_LT(back.v_m_s, 0.0);
+  EXPECT_GE(back.v_m_s, -0.6);
+  EXPECT_GT(back.clearance_m, forward.clearance_m);
 }
 
 TEST(ChooseCommand, StaysWithinTheCapAndClearOfStaticEchoes)
