@@ -107,9 +107,9 @@ struct PredictionParams
   int turn_samples = 9;            ///< candidate yaw rates across the limits (odd keeps 0), >= 2
   /// A replacement command may back away at up to this speed [m/s], in [0, 2]
   /// (0: forward only, like the VPF; the wheels' limit and the governor's cap
-  /// for what lies behind still apply). Beyond a close walker's path the
-  /// robot can get in 0.5-1 s only backwards (hfr_avoidability, "Eleventh
-  /// round" of docs/benchmark.md).
+  /// for what lies behind still apply). From 0.5-1 s before a contact many
+  /// escapes exist only backwards (hfr_avoidability, "Eleventh round" of
+  /// docs/benchmark.md).
   double max_reverse_speed_m_s = 0.0;
   int reverse_samples = 2;         ///< candidate reverse speeds, evenly to the limit, in [1, 50]
 
