@@ -102,6 +102,15 @@ VpfOutput driveToGoalNearWall(const VpfParams& params, const Vec2& goal, double 
   return out;
 }
 
+// One step at the origin toward @p goal, the walker prediction given @p walkers.
+VpfOutput stepWithWalkers(const VpfParams& params, const std::vector<WalkerTrack>& walkers, const Vec2& goal,
+                          const hfr::Perception& p, double v_m_s = 0.0)
+{
+  VpfController c(params, robot());
+  c.overrideWalkers(walkers);
+  return c.step(at(0.0, 0.0, 0.0, 0.0, v_m_s, 0.0), goal, p, 0.0);
+}
+
 }  // namespace
 
 TEST(VpfController, Eq11CaseTable)
@@ -1035,9 +1044,7 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
   auto command = [&](bool enabled) {
     VpfParams params;
     params.prediction.enabled = enabled;
-    VpfController c(params, robot());
-    c.overrideWalkers(walker);
-    return c.step(at(0.0, 0.0, 0.0, 0.0, 0.5, 0.0), goal, eightZones(0.0), 0.0);
+    return stepWithWalkers(params, walker, goal, eightZones(0.0), 0.5);
   };
   const VpfOutput off = command(false), on = command(true);
   EXPECT_FALSE(off.dodging);
@@ -1052,9 +1059,7 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
     VpfParams params;
     params.prediction.enabled = true;
     params.prediction.dodge_range_m = range_m;
-    VpfController c(params, robot());
-    c.overrideWalkers(walker);
-    return c.step(at(0.0, 0.0, 0.0, 0.0, 0.5, 0.0), goal, eightZones(0.0), 0.0);
+    return stepWithWalkers(params, walker, goal, eightZones(0.0), 0.5);
   };
   const VpfOutput beyond = within(gap_m - 0.05), inside = within(gap_m + 0.05);
   EXPECT_FALSE(beyond.dodging);
@@ -1067,9 +1072,7 @@ TEST(VpfController, PredictionTurnsAwayFromAWalkerCrossingThePath)
   VpfParams baseline;
   baseline.prediction.enabled = true;
   baseline.human_priority = false;
-  VpfController c(baseline, robot());
-  c.overrideWalkers(walker);
-  const VpfOutput b = c.step(at(0.0, 0.0, 0.0, 0.0, 0.5, 0.0), goal, eightZones(0.0), 0.0);
+  const VpfOutput b = stepWithWalkers(baseline, walker, goal, eightZones(0.0), 0.5);
   EXPECT_FALSE(b.dodging);
   EXPECT_EQ(b.v_m_s, off.v_m_s);
   EXPECT_EQ(b.omega_rad_s, off.omega_rad_s);
@@ -1085,13 +1088,11 @@ TEST(VpfController, TheDodgeBacksAwayOnlyWithPredictionsReverseSpeed)
     VpfParams params;
     params.prediction.enabled = true;
     params.prediction.max_reverse_speed_m_s = reverse_m_s;
-    VpfController c(params, robot());
-    c.overrideWalkers(walker);
     hfr::Perception p = eightZones(0.0);
     put(p, hfr::ZoneClass::HUMAN, 0.9 - VpfParams{}.prediction.body_radius_m, 0.0);
     put(p, hfr::ZoneClass::OBJECT, robot().radius_m + 0.25, PI / 2.0);
     put(p, hfr::ZoneClass::OBJECT, robot().radius_m + 0.25, -PI / 2.0);
-    return c.step(at(0.0, 0.0, 0.0, 0.0), goal, p, 0.0);
+    return stepWithWalkers(params, walker, goal, p);
   };
   EXPECT_GE(command(0.0).v_m_s, 0.0);
   const VpfOutput back = command(0.6);
