@@ -232,3 +232,16 @@ vpf:
     # the paper's 222, but 135 (114) contacts and 1.95 % (docs/benchmark.md,
     # "Twenty-sixth round").
     max_reverse_speed_m_s: 0.6
+    # Opt-in (0 = off): small things within this of the rim (at most
+    # compact_object/max_zones echo zones, not a walker's; a person who
+    # never moved is one to sonar and PIR) are standing bodies the dodge
+    # keeps min_clearance_m from, over standing_horizon_s, leaving one it is
+    # already nearer to (standing_leave_m), not by waiting
+    # (standing_stop_cost). At 0.8: suite 2024 1.32 -> 1.02 % of the time
+    # within 0.45 m, 4 -> 3 contacts; 18 suites 1.84 -> 1.52 %, human
+    # contacts 132 (103) -> 136 (109), obstacle contacts 5 -> 9; but the
+    # paper's scenario loses seeds (docs/benchmark.md, "Twenty-seventh round").
+    standing_range_m: 0.0
+    standing_horizon_s: 1.0
+    standing_leave_m: 0.02
+    standing_stop_cost: 1.5

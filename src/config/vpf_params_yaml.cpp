@@ -145,6 +145,10 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("turn_samples", q.turn_samples);
   w.get("max_reverse_speed_m_s", q.max_reverse_speed_m_s);
   w.get("reverse_samples", q.reverse_samples);
+  w.get("standing_range_m", q.standing_range_m);
+  w.get("standing_horizon_s", q.standing_horizon_s);
+  w.get("standing_leave_m", q.standing_leave_m);
+  w.get("standing_stop_cost", q.standing_stop_cost);
   w.finish();
 
   r.finish();

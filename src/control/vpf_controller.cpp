@@ -545,8 +545,23 @@ const Perception& VpfController::mirrored(const Perception& perception)
   return mirrored_;
 }
 
-void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, double now_s,
-                                 VpfOutput& out, double& v, double& omega)
+bool VpfController::standingBody(const Perception& perception, std::size_t i, const Vec2& goal_local) const
+{
+  const PredictionParams& p = params_.prediction;
+  const ZoneReport& z = perception.zones[i];
+  // A HUMAN zone's echo is a walker's unless fusion holds it for a person who stopped.
+  if (!(p.standing_range_m > 0.0) || z.range_m - robot_.radius_m > p.standing_range_m ||
+      (z.decision == ZoneClass::HUMAN && !z.still_person) ||
+      clusterSize(perception, i) > params_.compact_object.max_zones)
+    return false;
+  // A goal within its berth is the user's to ask for: the VPF goes there
+  // (a person walked past the goal at the end of a corridor and stopped).
+  const Vec2 centre = (z.range_m + p.body_radius_m) * bearingUnit(z.bearing_rad);
+  return (goal_local - centre).norm() >= p.body_radius_m + robot_.radius_m + p.min_clearance_m;
+}
+
+void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, const Vec2& goal_local,
+                                 double now_s, VpfOutput& out, double& v, double& omega)
 {
   const PredictionParams& p = params_.prediction;
   // The tracker's tracks are of the frames before this one (track()); an
@@ -557,6 +572,7 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   scene.walker_positions.clear();
   scene.walker_velocities.clear();
   scene.walker_paths.clear();
+  scene.standing.clear();
   scene.statics.clear();
   for (const WalkerTrack& t : has_walker_override_ ? walker_override_ : walkers_.tracks())
   {
@@ -573,17 +589,24 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
     scene.walker_paths.emplace_back();
     for (const Vec2& q : t.path_m) scene.walker_paths.back().push_back(state.pose.toLocal(q));
   }
-  if (scene.walker_positions.empty()) return;
   // Everything else the sonars see stands still; a walker's own echo is not
-  // something to keep clear of twice.
-  for (const ZoneReport& z : perception.zones)
+  // something to keep clear of twice (a standing body's is: the static
+  // margin holds over the whole horizon).
+  auto walkers_echo = [&](const Vec2& e) {
+    for (const Vec2& w : scene.walker_positions)
+      if ((e - w).norm() <= p.body_radius_m + p.merge_m) return true;
+    return false;
+  };
+  for (std::size_t i = 0; i < perception.zones.size(); ++i)
   {
+    const ZoneReport& z = perception.zones[i];
     if (!(z.range_m < INF) || z.decision == ZoneClass::FREE) continue;
     const Vec2 e = z.range_m * bearingUnit(z.bearing_rad);
-    bool walker = false;
-    for (const Vec2& w : scene.walker_positions) walker = walker || (e - w).norm() <= p.body_radius_m + p.merge_m;
-    if (!walker) scene.statics.push_back(e);
+    if (walkers_echo(e)) continue;
+    scene.statics.push_back(e);
+    if (standingBody(perception, i, goal_local)) scene.standing.push_back((z.range_m + p.body_radius_m) * bearingUnit(z.bearing_rad));
   }
+  if (scene.walker_positions.empty() && scene.standing.empty()) return;
   const double v0 = has_prev_ ? prev_v_m_s_ : state.v_m_s;
   const double omega0 = has_prev_ ? prev_omega_rad_s_ : state.omega_rad_s;
   const DodgeChoice d =
@@ -749,7 +772,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   // Near a person in A0 both caps use the same governor (slow_in_unknown_near_human).
   const GovernorParams& governor = human.valid ? governor_near_human_ : params_.governor;
   out.speed_cap = computeSpeedCap(governor, perception, robot_.radius_m);
-  if (predicting()) dodgeWalkers(state, perception, now_s, out, v, omega);
+  if (predicting()) dodgeWalkers(state, perception, goal_local, now_s, out, v, omega);
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.

@@ -60,6 +60,13 @@ std::vector<std::string> PredictionParams::validate() const
   if (!(std::isfinite(max_reverse_speed_m_s) && max_reverse_speed_m_s >= 0.0 && max_reverse_speed_m_s <= 2.0))
     e.push_back("max_reverse_speed_m_s must be in [0, 2] m/s");
   if (reverse_samples < 1 || reverse_samples > 50) e.push_back("reverse_samples must be in [1, 50]");
+  if (!(std::isfinite(standing_range_m) && standing_range_m >= 0.0))
+    e.push_back("standing_range_m must be >= 0 m (0 = off)");
+  if (!positiveFinite(standing_horizon_s) || !(standing_horizon_s <= horizon_s))
+    e.push_back("standing_horizon_s must be in (0, horizon_s]");
+  if (!(std::isfinite(standing_leave_m) && standing_leave_m >= 0.0)) e.push_back("standing_leave_m must be >= 0 m");
+  if (!(std::isfinite(standing_stop_cost) && standing_stop_cost >= 0.0))
+    e.push_back("standing_stop_cost must be >= 0");
   return e;
 }
 
@@ -455,10 +462,11 @@ PredictedClearance predictClearance(const PredictionParams& params, const LimitP
                                     double omega_rad_s, const PredictionScene& scene)
 {
   PredictedClearance c{INF, INF};
-  if (scene.walker_positions.empty() && scene.statics.empty()) return c;
+  if (scene.walker_positions.empty() && scene.standing.empty() && scene.statics.empty()) return c;
   // Squared distances in the loop, one root at the end: the candidates'
   // hypot calls were most of the dodge's time.
-  double walker2 = INF, static2 = INF;
+  double walker2 = INF, static2 = INF, standing_m = INF;
+  const double body_rim_m = params.body_radius_m + robot_radius_m;
   double x = 0.0, y = 0.0, yaw = 0.0, v = v0_m_s, omega = omega0_rad_s;
   const double dt = params.step_s;
   const int steps = static_cast<int>(std::ceil(params.horizon_s / dt - 1e-9));
@@ -479,8 +487,16 @@ PredictedClearance predictClearance(const PredictionParams& params, const LimitP
       walker2 = std::min(walker2, (w - robot).squaredNorm());
     }
     for (const Vec2& s : scene.statics) static2 = std::min(static2, (s - robot).squaredNorm());
+    if (t > params.standing_horizon_s + 1e-9) continue;
+    for (const Vec2& b : scene.standing)
+    {
+      // Clear of it at min_clearance_m, or, nearer already, at what it has now less standing_leave_m.
+      const double required_m =
+          std::min(params.min_clearance_m, b.norm() - body_rim_m - params.standing_leave_m);
+      standing_m = std::min(standing_m, (b - robot).norm() - body_rim_m + params.min_clearance_m - required_m);
+    }
   }
-  c.walkers_m = std::sqrt(walker2) - params.body_radius_m - robot_radius_m;
+  c.walkers_m = std::min(std::sqrt(walker2) - body_rim_m, standing_m);
   c.statics_m = std::sqrt(static2) - robot_radius_m;
   return c;
 }
@@ -510,7 +526,8 @@ DodgeChoice chooseCommand(const PredictionParams& params, const LimitParams& lim
       if (c.walkers_m >= params.min_clearance_m)
       {
         const double cost = std::fabs(v - v_m_s) / std::max(limits.max_speed_m_s, 1e-9) +
-                            std::fabs(omega - omega_rad_s) / std::max(limits.max_angular_speed_rad_s, 1e-9);
+                            std::fabs(omega - omega_rad_s) / std::max(limits.max_angular_speed_rad_s, 1e-9) +
+                            (v == 0.0 && !scene.standing.empty() ? params.standing_stop_cost : 0.0);
         if (cost < best_cost)
         {
           best_cost = cost;

@@ -230,9 +230,12 @@ private:
   /// Removes V_sum's component toward every non-HUMAN echo inside the governor's slide band.
   void slideAlongObstacles(const Perception& perception, Vec2& v_sum) const;
   /// Replaces the target command (@p v, @p omega) by one clear of the
-  /// predicted walkers (PredictionParams), within out.speed_cap.
-  void dodgeWalkers(const RobotState& state, const Perception& perception, double now_s, VpfOutput& out, double& v,
-                    double& omega);
+  /// predicted walkers and the standing bodies (PredictionParams), within
+  /// out.speed_cap.
+  void dodgeWalkers(const RobotState& state, const Perception& perception, const Vec2& goal_local, double now_s,
+                    VpfOutput& out, double& v, double& omega);
+  /// Is zone @p i's echo a standing body (PredictionParams::standing_range_m)?
+  bool standingBody(const Perception& perception, std::size_t i, const Vec2& goal_local) const;
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

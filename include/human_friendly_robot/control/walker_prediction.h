@@ -112,6 +112,24 @@ struct PredictionParams
   /// docs/benchmark.md).
   double max_reverse_speed_m_s = 0.0;
   int reverse_samples = 2;         ///< candidate reverse speeds, evenly to the limit, in [1, 50]
+  /// > 0: small things (VpfController: compact_object/max_zones echo zones
+  /// at most, not a walker's, not HUMAN but for a still person) whose echo
+  /// is within this of the robot's rim [m] are standing bodies, kept
+  /// min_clearance_m from as walkers are. Sonar and PIR cannot tell a
+  /// person who never moved from a pillar, and the VPF passes both at
+  /// 0.3-0.45 m (docs/benchmark.md, "Twenty-seventh round"). 0: off.
+  double standing_range_m = 0.0;
+  /// A standing body's clearance counts over this first part of the horizon
+  /// only [s], in (0, horizon_s]: a constant command held for the whole
+  /// horizon circles back, and none would pass one that is already near.
+  double standing_horizon_s = 1.0;
+  /// Within min_clearance_m of a standing body already, a command may come
+  /// this much nearer to it [m], >= 0: it can leave between two of them.
+  double standing_leave_m = 0.02;
+  /// A replacement command that stands still costs this much more while a
+  /// standing body is kept clear of, >= 0 (the cost's unit: the whole speed
+  /// or turn range): waiting does not move a standing body away.
+  double standing_stop_cost = 1.5;
 
   /// Every problem with the values; empty when valid.
   std::vector<std::string> validate() const;
@@ -247,18 +265,23 @@ struct DodgeChoice
 /// Predicted clearances over the horizon [m]; +inf when there is nothing of the kind.
 struct PredictedClearance
 {
-  double walkers_m;  ///< robot rim to a walker's body
+  /// Robot rim to a walker's body; for a standing body, over
+  /// standing_horizon_s, its clearance less what standing_leave_m allows
+  /// below min_clearance_m (it is clear of it when this is min_clearance_m).
+  double walkers_m;
   double statics_m;  ///< robot rim to a static echo
 };
 
 /// What the prediction sees, in base_link: walkers' body centres [m] and
-/// velocities [m/s], and the echoes of everything else (static) [m].
+/// velocities [m/s], standing bodies' centres [m] (PredictionParams::
+/// standing_range_m), and the echoes of everything else (static) [m].
 struct PredictionScene
 {
   std::vector<Vec2> walker_positions;
   std::vector<Vec2> walker_velocities;
   std::vector<std::vector<Vec2>> walker_paths;  ///< per walker: WalkerTrack::path_m in base_link, or empty
-  std::vector<Vec2> statics;
+  std::vector<Vec2> standing;
+  std::vector<Vec2> statics;  ///< a standing body's echo is one too
 };
 
 /// Clearances over the horizon when the robot, now at rest in its own

@@ -1100,6 +1100,51 @@ TEST(VpfController, TheDodgeBacksAwayOnlyWithPredictionsReverseSpeed)
   EXPECT_LT(back.v_m_s, 0.0);  // the first step of the ramp (1 m/s^2)
 }
 
+TEST(VpfController, StandingBodiesGetTheDodgesBerthButNotOneAtTheGoal)
+{
+  // Something small 2 m ahead and 0.3 m left of the way to the goal (a
+  // person who never moved, to sonar a pillar). Driven past in closed loop,
+  // seen as one OBJECT echo; returns the least clearance from its rim [m].
+  auto pass = [](double standing_range_m, const Vec2& goal, bool& reached) {
+    VpfParams params;
+    params.prediction.enabled = true;
+    params.prediction.standing_range_m = standing_range_m;
+    params.prediction.min_clearance_m = 0.5;  // config/vpf.yaml's
+    VpfController c(params, robot());
+    const Vec2 body(2.0, 0.3);
+    const double body_radius_m = 0.25;
+    hfr::Pose2 pose;
+    double v = 0.0, omega = 0.0, least = INF;
+    reached = false;
+    for (double t = 0.0; t < 30.0 && !reached; t += DT_S)
+    {
+      const Vec2 local = pose.toLocal(body);
+      least = std::min(least, local.norm() - body_radius_m - robot().radius_m);
+      hfr::Perception p = eightZones(t);
+      if (local.norm() - body_radius_m <= 3.0)
+        put(p, hfr::ZoneClass::OBJECT, local.norm() - body_radius_m, std::atan2(local.y(), local.x()));
+      const VpfOutput out = c.step(at(pose.x_m, pose.y_m, pose.yaw_rad, t, v, omega), goal, p, t);
+      reached = out.status == NavStatus::GOAL_REACHED;
+      v = out.v_m_s;
+      omega = out.omega_rad_s;
+      pose.x_m += v * std::cos(pose.yaw_rad) * DT_S;
+      pose.y_m += v * std::sin(pose.yaw_rad) * DT_S;
+      pose.yaw_rad = hfr::wrapAngle(pose.yaw_rad + omega * DT_S);
+    }
+    return least;
+  };
+  bool reached = false;
+  const double without = pass(0.0, Vec2(4.0, 0.0), reached);
+  EXPECT_TRUE(reached);
+  const double with = pass(0.8, Vec2(4.0, 0.0), reached);
+  EXPECT_TRUE(reached);
+  EXPECT_LT(without, 0.4);
+  EXPECT_GT(with, 0.45);
+  // A goal 0.6 m beyond its centre lies within its berth: the robot still goes there.
+  pass(0.8, Vec2(2.6, 0.3), reached);
+  EXPECT_TRUE(reached);
+}
+
 TEST(VpfController, TheWalkerTrackerTakesAFramesEchoesAfterItsCommand)
 {
   // step() leaves the frame's HUMAN echoes to track(), so that the tracker's

@@ -38,16 +38,24 @@ TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
   p.step_s = 4.0;  // longer than the horizon
   p.speed_samples = 1;
   p.body_radius_m = std::nan("");
+  p.standing_range_m = -0.1;
+  p.standing_horizon_s = 5.0;  // longer than the horizon
+  p.standing_leave_m = INFINITY;
+  p.standing_stop_cost = -1.0;
   p.max_reverse_speed_m_s = -0.1;
   p.reverse_samples = 0;
   const std::vector<std::string> e = p.validate();
-  ASSERT_EQ(e.size(), 6u);
+  ASSERT_EQ(e.size(), 10u);
   EXPECT_EQ(e[0], "alpha must be in (0, 1]");
   EXPECT_EQ(e[1], "body_radius_m must be >= 0 m");
   EXPECT_EQ(e[2], "step_s must be in (0, horizon_s]");
   EXPECT_EQ(e[3], "speed_samples must be in [2, 50]");
   EXPECT_EQ(e[4], "max_reverse_speed_m_s must be in [0, 2] m/s");
   EXPECT_EQ(e[5], "reverse_samples must be in [1, 50]");
+  EXPECT_EQ(e[6], "standing_range_m must be >= 0 m (0 = off)");
+  EXPECT_EQ(e[7], "standing_horizon_s must be in (0, horizon_s]");
+  EXPECT_EQ(e[8], "standing_leave_m must be >= 0 m");
+  EXPECT_EQ(e[9], "standing_stop_cost must be >= 0");
 }
 
 TEST(PredictionParams, TheFitsValuesAreChecked)
@@ -428,6 +436,43 @@ TEST(ChooseCommand, BacksAwayFromAWalkerHeadOnOnlyWhenAllowed)
   EXPECT_LT(back.v_m_s, 0.0);
   EXPECT_GE(back.v_m_s, -0.6);
   EXPECT_GT(back.clearance_m, forward.clearance_m);
+}
+
+TEST(PredictClearance, AStandingBodyCountsOverItsOwnHorizonAndCanBeLeft)
+{
+  const PredictionParams params;  // 3 s horizon; a standing body's 1 s
+  PredictionScene scene;
+  scene.standing = {Vec2(2.0, 0.0)};
+  // From rest to 0.5 m/s: 0.1 * (0.1 + 0.2 + 0.3 + 0.4 + 6 * 0.5) = 0.4 m in its 1 s (1.4 m in 3 s).
+  EXPECT_NEAR(predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.5, 0.0, scene).walkers_m,
+              2.0 - 0.4 - 0.2 - BODY_M, 1e-9);
+  // 0.15 m from one already: standing there or backing away is clear of it
+  // (it may come standing_leave_m nearer), driving at it is not.
+  scene.standing = {Vec2(0.6, 0.0)};
+  EXPECT_GE(predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.0, 0.0, scene).walkers_m, params.min_clearance_m);
+  EXPECT_GE(predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, -0.3, 0.0, scene).walkers_m,
+            params.min_clearance_m);
+  EXPECT_LT(predictClearance(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.2, 0.0, scene).walkers_m, params.min_clearance_m);
+}
+
+TEST(ChooseCommand, GoesRoundAStandingBodyRatherThanWaitForIt)
+{
+  // The robot stands 0.36 m from something ahead-left, nearer than the
+  // berth; its command drives past it. Standing still keeps what it has,
+  // but waiting does not make a standing body go away.
+  PredictionParams params;
+  params.min_clearance_m = 0.5;  // config/vpf.yaml's
+  PredictionScene scene;
+  scene.standing = {Vec2(0.4, 0.7)};
+  const DodgeChoice d = chooseCommand(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.5, 0.0, 0.5, scene);
+  EXPECT_TRUE(d.changed);
+  EXPECT_GE(d.clearance_m, params.min_clearance_m);
+  EXPECT_GT(d.v_m_s, 0.0);
+  EXPECT_LT(d.omega_rad_s, 0.0);  // away from it
+  params.standing_stop_cost = 0.0;
+  const DodgeChoice wait = chooseCommand(params, LIMITS, RADIUS_M, 0.0, 0.0, 0.5, 0.0, 0.5, scene);
+  EXPECT_EQ(wait.v_m_s, 0.0);
+  EXPECT_EQ(wait.omega_rad_s, 0.0);
 }
 
 TEST(ChooseCommand, StaysWithinTheCapAndClearOfStaticEchoes)
