@@ -77,6 +77,14 @@ hfr::Perception seeWall(const hfr::Pose2& pose, double wall_x_m, double stamp_s)
   return p;
 }
 
+// A unicycle's pose after one step of DT_S at (v, omega).
+void advance(hfr::Pose2& pose, double v_m_s, double omega_rad_s)
+{
+  pose.x_m += v_m_s * std::cos(pose.yaw_rad) * DT_S;
+  pose.y_m += v_m_s * std::sin(pose.yaw_rad) * DT_S;
+  pose.yaw_rad = hfr::wrapAngle(pose.yaw_rad + omega_rad_s * DT_S);
+}
+
 // Drives a unicycle toward goal next to the wall; returns the final output.
 VpfOutput driveToGoalNearWall(const VpfParams& params, const Vec2& goal, double wall_x_m, double duration_s)
 {
@@ -95,9 +103,7 @@ VpfOutput driveToGoalNearWall(const VpfParams& params, const Vec2& goal, double 
     if (out.status == NavStatus::GOAL_REACHED) return out;
     v = out.v_m_s;
     omega = out.omega_rad_s;
-    pose.x_m += v * std::cos(pose.yaw_rad) * DT_S;
-    pose.y_m += v * std::sin(pose.yaw_rad) * DT_S;
-    pose.yaw_rad = hfr::wrapAngle(pose.yaw_rad + omega * DT_S);
+    advance(pose, v, omega);
   }
   return out;
 }
@@ -1127,9 +1133,7 @@ TEST(VpfController, StandingBodiesGetTheDodgesBerthButNotOneAtTheGoal)
       reached = out.status == NavStatus::GOAL_REACHED;
       v = out.v_m_s;
       omega = out.omega_rad_s;
-      pose.x_m += v * std::cos(pose.yaw_rad) * DT_S;
-      pose.y_m += v * std::sin(pose.yaw_rad) * DT_S;
-      pose.yaw_rad = hfr::wrapAngle(pose.yaw_rad + omega * DT_S);
+      advance(pose, v, omega);
     }
     return least;
   };
