@@ -239,8 +239,9 @@ vpf:
     # already nearer to (standing_leave_m), not by waiting
     # (standing_stop_cost). At 0.8: suite 2024 1.32 -> 1.02 % of the time
     # within 0.45 m, 4 -> 3 contacts; 18 suites 1.84 -> 1.52 %, human
-    # contacts 132 (103) -> 136 (109), obstacle contacts 5 -> 9; but the
-    # paper's scenario loses seeds (docs/benchmark.md, "Twenty-seventh round").
+    # contacts 132 (103) -> 136 (109), obstacle contacts 5 -> 9; 300 seeds:
+    # standing_person 260 -> 278, but heat_decoy 299 -> 294 and the paper's
+    # scenario 214 -> 202 (docs/benchmark.md, "Twenty-seventh round").
     standing_range_m: 0.0
     standing_horizon_s: 1.0
     standing_leave_m: 0.02
