@@ -545,7 +545,8 @@ const Perception& VpfController::mirrored(const Perception& perception)
   return mirrored_;
 }
 
-bool VpfController::standingBody(const Perception& perception, std::size_t i, const Vec2& goal_local) const
+bool VpfController::standingBody(const Perception& perception, std::size_t i, const Vec2& centre,
+                                 const Vec2& goal_local) const
 {
   const PredictionParams& p = params_.prediction;
   const ZoneReport& z = perception.zones[i];
@@ -556,7 +557,6 @@ bool VpfController::standingBody(const Perception& perception, std::size_t i, co
     return false;
   // A goal within its berth is the user's to ask for: the VPF goes there
   // (a person walked past the goal at the end of a corridor and stopped).
-  const Vec2 centre = (z.range_m + p.body_radius_m) * bearingUnit(z.bearing_rad);
   return (goal_local - centre).norm() >= p.body_radius_m + robot_.radius_m + p.min_clearance_m;
 }
 
@@ -589,6 +589,7 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
     scene.walker_paths.emplace_back();
     for (const Vec2& q : t.path_m) scene.walker_paths.back().push_back(state.pose.toLocal(q));
   }
+  if (scene.walker_positions.empty() && !(p.standing_range_m > 0.0)) return;
   // Everything else the sonars see stands still; a walker's own echo is not
   // something to keep clear of twice (a standing body's is: the static
   // margin holds over the whole horizon).
@@ -604,7 +605,8 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
     const Vec2 e = z.range_m * bearingUnit(z.bearing_rad);
     if (walkers_echo(e)) continue;
     scene.statics.push_back(e);
-    if (standingBody(perception, i, goal_local)) scene.standing.push_back((z.range_m + p.body_radius_m) * bearingUnit(z.bearing_rad));
+    const Vec2 centre = (z.range_m + p.body_radius_m) * bearingUnit(z.bearing_rad);
+    if (standingBody(perception, i, centre, goal_local)) scene.standing.push_back(centre);
   }
   if (scene.walker_positions.empty() && scene.standing.empty()) return;
   const double v0 = has_prev_ ? prev_v_m_s_ : state.v_m_s;

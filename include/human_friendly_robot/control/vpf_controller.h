@@ -234,8 +234,9 @@ private:
   /// out.speed_cap.
   void dodgeWalkers(const RobotState& state, const Perception& perception, const Vec2& goal_local, double now_s,
                     VpfOutput& out, double& v, double& omega);
-  /// Is zone @p i's echo a standing body (PredictionParams::standing_range_m)?
-  bool standingBody(const Perception& perception, std::size_t i, const Vec2& goal_local) const;
+  /// Is zone @p i's echo a standing body (PredictionParams::standing_range_m),
+  /// its centre at @p centre (base_link)?
+  bool standingBody(const Perception& perception, std::size_t i, const Vec2& centre, const Vec2& goal_local) const;
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

@@ -44,18 +44,18 @@ TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
   p.standing_stop_cost = -1.0;
   p.max_reverse_speed_m_s = -0.1;
   p.reverse_samples = 0;
-  const std::vector<std::string> e = p.validate();
-  ASSERT_EQ(e.size(), 10u);
-  EXPECT_EQ(e[0], "alpha must be in (0, 1]");
-  EXPECT_EQ(e[1], "body_radius_m must be >= 0 m");
-  EXPECT_EQ(e[2], "step_s must be in (0, horizon_s]");
-  EXPECT_EQ(e[3], "speed_samples must be in [2, 50]");
-  EXPECT_EQ(e[4], "max_reverse_speed_m_s must be in [0, 2] m/s");
-  EXPECT_EQ(e[5], "reverse_samples must be in [1, 50]");
-  EXPECT_EQ(e[6], "standing_range_m must be >= 0 m (0 = off)");
-  EXPECT_EQ(e[7], "standing_horizon_s must be in (0, horizon_s]");
-  EXPECT_EQ(e[8], "standing_leave_m must be >= 0 m");
-  EXPECT_EQ(e[9], "standing_stop_cost must be >= 0");
+  EXPECT_EQ(p.validate(), (std::vector<std::string>{
+                              "alpha must be in (0, 1]",
+                              "body_radius_m must be >= 0 m",
+                              "step_s must be in (0, horizon_s]",
+                              "speed_samples must be in [2, 50]",
+                              "max_reverse_speed_m_s must be in [0, 2] m/s",
+                              "reverse_samples must be in [1, 50]",
+                              "standing_range_m must be >= 0 m (0 = off)",
+                              "standing_horizon_s must be in (0, horizon_s]",
+                              "standing_leave_m must be >= 0 m",
+                              "standing_stop_cost must be >= 0",
+                          }));
 }
 
 TEST(PredictionParams, TheFitsValuesAreChecked)
@@ -67,14 +67,14 @@ TEST(PredictionParams, TheFitsValuesAreChecked)
   p.fit_trim_sigma = -1.0;
   p.restart_keep_s = 3.5;  // longer than the window
   p.restart_believed_s = -1.0;
-  const std::vector<std::string> e = p.validate();
-  ASSERT_EQ(e.size(), 6u);
-  EXPECT_EQ(e[0], "fit_min_s must be in [0, fit_window_s]");
-  EXPECT_EQ(e[1], "range_sigma_m must be > 0 m");
-  EXPECT_EQ(e[2], "max_fit_rms_m must be > 0 m");
-  EXPECT_EQ(e[3], "fit_trim_sigma must be >= 0");
-  EXPECT_EQ(e[4], "restart_keep_s must be in [0, fit_window_s]");
-  EXPECT_EQ(e[5], "restart_believed_s must be >= 0 s");
+  EXPECT_EQ(p.validate(), (std::vector<std::string>{
+                              "fit_min_s must be in [0, fit_window_s]",
+                              "range_sigma_m must be > 0 m",
+                              "max_fit_rms_m must be > 0 m",
+                              "fit_trim_sigma must be >= 0",
+                              "restart_keep_s must be in [0, fit_window_s]",
+                              "restart_believed_s must be >= 0 s",
+                          }));
 }
 
 TEST(WalkerTracker, LearnsAWalkersVelocityFromPointEchoes)
