@@ -232,17 +232,26 @@ vpf:
     # the paper's 222, but 135 (114) contacts and 1.95 % (docs/benchmark.md,
     # "Twenty-sixth round").
     max_reverse_speed_m_s: 0.6
-    # Opt-in (0 = off): small things within this of the rim (at most
-    # compact_object/max_zones echo zones, not a walker's; a person who
-    # never moved is one to sonar and PIR) are standing bodies the dodge
-    # keeps min_clearance_m from, over standing_horizon_s, leaving one it is
+    # Small things within this of the rim (at most compact_object/max_zones
+    # echo zones, not a walker's, not HUMAN nor a still person, whose
+    # echoes of the last standing_fit_window_s one standing disc explains
+    # to within standing_max_fit_cost squared sigmas an echo: not a wall
+    # the robot drives along) are standing bodies the dodge keeps
+    # min_clearance_m from, over standing_horizon_s, leaving one it is
     # already nearer to (standing_leave_m), not by waiting
-    # (standing_stop_cost). At 0.8: suite 2024 1.32 -> 1.02 % of the time
-    # within 0.45 m, 4 -> 3 contacts; 18 suites 1.84 -> 1.52 %, human
-    # contacts 132 (103) -> 136 (109), obstacle contacts 5 -> 9; 300 seeds:
-    # standing_person 260 -> 278, but heat_decoy 299 -> 294 and the paper's
-    # scenario 214 -> 202 (docs/benchmark.md, "Twenty-seventh round").
-    standing_range_m: 0.0
+    # (standing_stop_cost): a person who never moved is one to sonar and
+    # PIR. 18 suites: time within 0.45 m 1.84 -> 1.57 %, human contacts
+    # 132 (103 runs) -> 134 (109), obstacle contacts 5 -> 8 (each in a run
+    # where a person walked into the robot), success 0.989 -> 0.988; 300
+    # seeds: standing_person 260 -> 278, the paper's scenario 214 -> 215,
+    # heat_decoy 299 -> 294 (five over its 30 s: the lamp stand's berth).
+    # Without the fit, the paper's scenario 202 (a wall seen in two cones
+    # pushed the robot toward the people); with still people too, 211 and
+    # 129 (106) contacts, 1.54 %; at 0.6 m 139 (112), 1.61 %
+    # (docs/benchmark.md, "Twenty-seventh round", "Twenty-eighth round").
+    standing_range_m: 0.8
+    standing_max_fit_cost: 2.0
+    standing_fit_window_s: 1.0
     standing_horizon_s: 1.0
     standing_leave_m: 0.02
     standing_stop_cost: 1.5

@@ -146,6 +146,8 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("max_reverse_speed_m_s", q.max_reverse_speed_m_s);
   w.get("reverse_samples", q.reverse_samples);
   w.get("standing_range_m", q.standing_range_m);
+  w.get("standing_max_fit_cost", q.standing_max_fit_cost);
+  w.get("standing_fit_window_s", q.standing_fit_window_s);
   w.get("standing_horizon_s", q.standing_horizon_s);
   w.get("standing_leave_m", q.standing_leave_m);
   w.get("standing_stop_cost", q.standing_stop_cost);

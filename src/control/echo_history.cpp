@@ -13,9 +13,6 @@ constexpr double INF = std::numeric_limits<double>::infinity();
 // a 30 deg cone plus the body's angular radius near the robot.
 constexpr int CANDIDATES_PER_SIDE = 25;
 constexpr double CANDIDATE_STEP_RAD = PI / 180.0;
-// An echo the body could not have given (outside that cone) costs this,
-// as does a range miss beyond 3 sigma: one stray echo does not decide.
-constexpr double MISS_COST = 9.0;
 
 }  // namespace
 
@@ -36,14 +33,14 @@ void EchoHistory::record(const Pose2& pose, const Perception& perception, double
   }
 }
 
-double EchoHistory::bearing(const Pose2& pose, const Vec2& echo_base_m) const
+EchoHistory::Fit EchoHistory::fit(const Pose2& pose, const Vec2& echo_base_m, double since_s) const
 {
   const double own = std::atan2(echo_base_m.y(), echo_base_m.x());
   const Vec2 echo = pose.toParent(echo_base_m);
   const double range = echo_base_m.norm(), centre = pose.yaw_rad + own;
   cluster_.clear();
   for (const Echo& e : echoes_)
-    if ((e.point_m - echo).norm() <= CLUSTER_M) cluster_.push_back(&e);
+    if (e.t_s >= since_s && (e.point_m - echo).norm() <= CLUSTER_M) cluster_.push_back(&e);
   // The best candidate on each side (the echo's own bearing counts for both).
   double best_cost[2] = {INF, INF}, best_rad[2] = {centre, centre};
   for (int k = -CANDIDATES_PER_SIDE; k <= CANDIDATES_PER_SIDE; ++k)
@@ -73,8 +70,13 @@ double EchoHistory::bearing(const Pose2& pose, const Vec2& echo_base_m) const
         best_rad[side] = b;
       }
   }
-  if (!(std::fabs(best_cost[0] - best_cost[1]) >= TIE_COST)) return own;
-  return wrapAngle((best_cost[1] < best_cost[0] ? best_rad[1] : best_rad[0]) - pose.yaw_rad);
+  Fit f;
+  f.echoes = cluster_.size();
+  f.cost_per_echo = f.echoes > 0 ? std::min(best_cost[0], best_cost[1]) / static_cast<double>(f.echoes) : 0.0;
+  f.bearing_rad = !(std::fabs(best_cost[0] - best_cost[1]) >= TIE_COST)
+                      ? own
+                      : wrapAngle((best_cost[1] < best_cost[0] ? best_rad[1] : best_rad[0]) - pose.yaw_rad);
+  return f;
 }
 
 }  // namespace hfr::control

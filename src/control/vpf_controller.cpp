@@ -423,7 +423,7 @@ VpfOutput VpfController::step(const RobotState& state, const std::optional<Vec2>
     tracking_s_ = now_s;
     tracking_pending_ = true;
   }
-  if (params_.compact_object.side_from_echoes)
+  if (params_.compact_object.side_from_echoes || params_.prediction.standing_range_m > 0.0)
   {
     echoes_.record(state.pose, perception, now_s);
     // Fusion's HUMAN zones (still people too) are none of EchoHistory's
@@ -545,19 +545,24 @@ const Perception& VpfController::mirrored(const Perception& perception)
   return mirrored_;
 }
 
-bool VpfController::standingBody(const Perception& perception, std::size_t i, const Vec2& centre,
-                                 const Vec2& goal_local) const
+bool VpfController::standingBody(const Pose2& pose, double now_s, const Perception& perception, std::size_t i,
+                                 const Vec2& centre, const Vec2& goal_local) const
 {
   const PredictionParams& p = params_.prediction;
   const ZoneReport& z = perception.zones[i];
-  // A HUMAN zone's echo is a walker's unless fusion holds it for a person who stopped.
+  // A HUMAN zone's echo is a walker's; a person fusion holds for one who
+  // stopped has the VPF's still_person_margin_m (with the berth too, the
+  // robot waited between the two people who stopped in the paper's scenario).
   if (!(p.standing_range_m > 0.0) || z.range_m - robot_.radius_m > p.standing_range_m ||
-      (z.decision == ZoneClass::HUMAN && !z.still_person) ||
+      z.decision == ZoneClass::HUMAN || z.still_person || i >= raw_range_m_.size() || !(raw_range_m_[i] < INF) ||
       clusterSize(perception, i) > params_.compact_object.max_zones)
     return false;
   // A goal within its berth is the user's to ask for: the VPF goes there
   // (a person walked past the goal at the end of a corridor and stopped).
-  return (goal_local - centre).norm() >= p.body_radius_m + robot_.radius_m + p.min_clearance_m;
+  if ((goal_local - centre).norm() < p.body_radius_m + robot_.radius_m + p.min_clearance_m) return false;
+  // A wall seen in one or two cones keeps its range as the robot drives along it.
+  return echoes_.fit(pose, raw_range_m_[i] * bearingUnit(z.bearing_rad), now_s - p.standing_fit_window_s)
+             .cost_per_echo <= p.standing_max_fit_cost;
 }
 
 void VpfController::dodgeWalkers(const RobotState& state, const Perception& perception, const Vec2& goal_local,
@@ -606,8 +611,9 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
     if (walkers_echo(e)) continue;
     scene.statics.push_back(e);
     const Vec2 centre = (z.range_m + p.body_radius_m) * bearingUnit(z.bearing_rad);
-    if (standingBody(perception, i, centre, goal_local)) scene.standing.push_back(centre);
+    if (standingBody(state.pose, now_s, perception, i, centre, goal_local)) scene.standing.push_back(centre);
   }
+  out.standing_bodies = static_cast<int>(scene.standing.size());
   if (scene.walker_positions.empty() && scene.standing.empty()) return;
   const double v0 = has_prev_ ? prev_v_m_s_ : state.v_m_s;
   const double omega0 = has_prev_ ? prev_omega_rad_s_ : state.omega_rad_s;

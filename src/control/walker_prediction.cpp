@@ -1,5 +1,7 @@
 #include "human_friendly_robot/control/walker_prediction.h"
 
+#include "human_friendly_robot/control/echo_history.h"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -62,6 +64,10 @@ std::vector<std::string> PredictionParams::validate() const
   if (reverse_samples < 1 || reverse_samples > 50) e.push_back("reverse_samples must be in [1, 50]");
   if (!(std::isfinite(standing_range_m) && standing_range_m >= 0.0))
     e.push_back("standing_range_m must be >= 0 m (0 = off)");
+  if (!(std::isfinite(standing_max_fit_cost) && standing_max_fit_cost >= 0.0))
+    e.push_back("standing_max_fit_cost must be >= 0 (squared sigmas per echo)");
+  if (!positiveFinite(standing_fit_window_s) || !(standing_fit_window_s <= EchoHistory::KEEP_S))
+    e.push_back("standing_fit_window_s must be in (0, 3] s (EchoHistory::KEEP_S)");
   if (!positiveFinite(standing_horizon_s) || !(standing_horizon_s <= horizon_s))
     e.push_back("standing_horizon_s must be in (0, horizon_s]");
   if (!(std::isfinite(standing_leave_m) && standing_leave_m >= 0.0)) e.push_back("standing_leave_m must be >= 0 m");

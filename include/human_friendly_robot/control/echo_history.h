@@ -13,6 +13,7 @@
 #include "human_friendly_robot/common/perception.h"
 #include "human_friendly_robot/common/robot_config.h"
 
+#include <limits>
 #include <vector>
 
 namespace hfr::control {
@@ -33,13 +34,30 @@ public:
   /// BODY_RADIUS_M that best explains the recorded echoes within CLUSTER_M of
   /// it. The echo's own bearing when neither side of it explains them
   /// better than the other by TIE_COST.
-  double bearing(const Pose2& pose, const Vec2& echo_base_m) const;
+  double bearing(const Pose2& pose, const Vec2& echo_base_m) const { return fit(pose, echo_base_m).bearing_rad; }
+
+  /// bearing()'s fit, and how well it explains the echoes.
+  struct Fit
+  {
+    double bearing_rad = 0.0;  ///< as bearing() [rad]
+    /// The best candidate's cost per recorded echo, in squared sigmas, at
+    /// most MISS_COST: near 0 for one standing body, high for a wall the
+    /// robot drove along (its echoes stay at one range as the robot moves).
+    double cost_per_echo = 0.0;
+    std::size_t echoes = 0;  ///< recorded echoes within CLUSTER_M
+  };
+  /// Of the echoes recorded at @p since_s or later only.
+  Fit fit(const Pose2& pose, const Vec2& echo_base_m,
+          double since_s = -std::numeric_limits<double>::infinity()) const;
 
   static constexpr double KEEP_S = 3.0;         ///< how long an echo is kept [s]
   static constexpr double BODY_RADIUS_M = 0.25;  ///< a person's (control::PredictionParams::body_radius_m)
   static constexpr double CLUSTER_M = 0.6;       ///< echoes this near the given one are the same thing [m]
   static constexpr double SIGMA_M = 0.05;        ///< range noise, with the body not being a disc [m]
   static constexpr double TIE_COST = 2.0;        ///< in squared sigmas
+  /// An echo the body could not have given (outside that cone) costs this,
+  /// as does a range miss beyond 3 sigma: one stray echo does not decide.
+  static constexpr double MISS_COST = 9.0;
 
   /// How many echoes are kept (for tests).
   std::size_t size() const { return echoes_.size(); }

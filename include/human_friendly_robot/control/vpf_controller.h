@@ -91,6 +91,7 @@ struct VpfOutput
   bool dodging = false;              ///< the walker prediction replaced the command (PredictionParams)
   /// Predicted clearance from walkers of the command before the governor [m]; +inf without walkers.
   double predicted_clearance_m = std::numeric_limits<double>::infinity();
+  int standing_bodies = 0;           ///< echoes the dodge kept clear of as standing bodies (PredictionParams)
   StuckKind stuck = StuckKind::NONE; ///< failure detected in this step
 };
 
@@ -235,8 +236,9 @@ private:
   void dodgeWalkers(const RobotState& state, const Perception& perception, const Vec2& goal_local, double now_s,
                     VpfOutput& out, double& v, double& omega);
   /// Is zone @p i's echo a standing body (PredictionParams::standing_range_m),
-  /// its centre at @p centre (base_link)?
-  bool standingBody(const Perception& perception, std::size_t i, const Vec2& centre, const Vec2& goal_local) const;
+  /// its centre at @p centre (base_link), the robot at @p pose (odom) at @p now_s?
+  bool standingBody(const Pose2& pose, double now_s, const Perception& perception, std::size_t i, const Vec2& centre,
+                    const Vec2& goal_local) const;
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

@@ -113,12 +113,24 @@ struct PredictionParams
   double max_reverse_speed_m_s = 0.0;
   int reverse_samples = 2;         ///< candidate reverse speeds, evenly to the limit, in [1, 50]
   /// > 0: small things (VpfController: compact_object/max_zones echo zones
-  /// at most, not a walker's, not HUMAN but for a still person) whose echo
-  /// is within this of the robot's rim [m] are standing bodies, kept
-  /// min_clearance_m from as walkers are. Sonar and PIR cannot tell a
-  /// person who never moved from a pillar, and the VPF passes both at
-  /// 0.3-0.45 m (docs/benchmark.md, "Twenty-seventh round"). 0: off.
+  /// at most, not a walker's, not HUMAN nor a still person, see
+  /// standing_max_fit_cost) whose echo is within this of the robot's rim
+  /// [m] are standing bodies, kept min_clearance_m from as walkers are.
+  /// Sonar and PIR cannot tell a person who never moved from a pillar, and
+  /// the VPF passes both at 0.3-0.45 m (docs/benchmark.md, "Twenty-seventh
+  /// round", "Twenty-eighth round"). 0: off.
   double standing_range_m = 0.0;
+  /// Not a standing body when the standing disc that best explains its
+  /// recorded echoes of the last standing_fit_window_s (EchoHistory::fit())
+  /// misses them by more than this per echo [squared sigmas], >= 0 (9, the
+  /// most an echo can miss by, keeps every one): a wall the robot drives
+  /// along, seen in two cones, gives ranges no one disc gives as the robot
+  /// moves, and its berth pushed the robot off the wall toward people
+  /// (seen in one cone only, a wall fits a disc over a short drive).
+  double standing_max_fit_cost = 2.0;
+  /// The fit's echoes are of this last part of EchoHistory::KEEP_S [s],
+  /// in (0, KEEP_S]: a person who paused 1 s is standing by then.
+  double standing_fit_window_s = 1.0;
   /// A standing body's clearance counts over this first part of the horizon
   /// only [s], in (0, horizon_s]: a constant command held for the whole
   /// horizon circles back, and none would pass one that is already near.

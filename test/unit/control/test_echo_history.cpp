@@ -2,6 +2,7 @@
 // echoes of the last seconds (a zone's echo bearing is its sonar's axis).
 #include "control_fixtures.h"
 #include "human_friendly_robot/control/echo_history.h"
+#include "human_friendly_robot/control/walker_prediction.h"
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,59 @@ TEST(EchoHistory, AStraightApproachCannotTellTheSide)
   // Nothing recorded: the axis too.
   EchoHistory empty(robot().sonars);
   EXPECT_DOUBLE_EQ(empty.bearing(pose, Vec2(1.0, 0.0)), 0.0);
+}
+
+TEST(EchoHistory, AWallDrivenAlongFitsNoStandingBodyAndAPersonDoes)
+{
+  // Driving along x at 0.5 m/s for 1 s past a wall 0.9 m to the right, seen
+  // by the right and front-right sonars, each at the range of the wall's
+  // nearest point in its cone: no one standing disc gives both ranges as
+  // the robot moves.
+  const double wall_y_m = -0.9;
+  auto wall = [&](const Pose2& pose, double stamp_s) {
+    Perception p = hfr::control::test::eightZones(stamp_s);
+    for (const std::size_t i : {std::size_t{6}, std::size_t{7}})
+    {
+      const hfr::SonarConfig& so = robot().sonars[i];
+      const double d = pose.toParent(Vec2(so.x_m, so.y_m)).y() - wall_y_m;
+      // The cone's ray nearest the wall's normal (-y).
+      const double off = std::fabs(hfr::angleDiff(-hfr::PI / 2.0, pose.yaw_rad + so.yaw_rad));
+      const double along = d / std::cos(std::max(0.0, off - 0.5 * so.fov_rad));
+      const Vec2 echo = Vec2(so.x_m, so.y_m) + along * Vec2(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
+      p.zones[i].decision = hfr::ZoneClass::OBJECT;
+      p.zones[i].range_m = echo.norm();
+      p.zones[i].bearing_rad = std::atan2(echo.y(), echo.x());
+    }
+    return p;
+  };
+  const Vec2 body(2.0, -0.3);
+  EchoHistory walls(robot().sonars), bodies(robot().sonars);
+  Pose2 pose;
+  const int steps = 20;
+  for (int k = 0; k <= steps; ++k)
+  {
+    pose.x_m = 0.025 * k;
+    walls.record(pose, wall(pose, 0.05 * k), 0.05 * k);
+    bodies.record(pose, seen(pose, body, 0.05 * k), 0.05 * k);
+  }
+  const double now_s = 0.05 * steps;
+  const hfr::ZoneReport z = wall(pose, now_s).zones[6];
+  const Vec2 wall_echo = z.range_m * Vec2(std::cos(z.bearing_rad), std::sin(z.bearing_rad));
+  const EchoHistory::Fit wall_fit = walls.fit(pose, wall_echo);
+  EXPECT_GT(wall_fit.echoes, static_cast<std::size_t>(steps + 1));  // the front-right's near it too
+  EXPECT_GT(wall_fit.cost_per_echo, hfr::control::PredictionParams{}.standing_max_fit_cost);
+  EXPECT_LE(wall_fit.cost_per_echo, EchoHistory::MISS_COST);
+  const Perception b = seen(pose, body, now_s);
+  ASSERT_LT(b.zones[0].range_m, hfr::control::test::INF);
+  const EchoHistory::Fit body_fit = bodies.fit(pose, b.zones[0].range_m * Vec2(1.0, 0.0));
+  EXPECT_EQ(body_fit.echoes, static_cast<std::size_t>(steps + 1));
+  EXPECT_LT(body_fit.cost_per_echo, 0.5);
+  // Of the last frame only: the right sonar's one echo, a disc's.
+  const EchoHistory::Fit last = walls.fit(pose, wall_echo, now_s);
+  EXPECT_EQ(last.echoes, 1u);
+  EXPECT_LT(last.cost_per_echo, 0.5);
+  // Nothing recorded: no cost.
+  EXPECT_EQ(EchoHistory(robot().sonars).fit(pose, wall_echo).echoes, 0u);
 }
 
 TEST(EchoHistory, OldEchoesAndTimeGoingBackAreDropped)

@@ -1149,6 +1149,57 @@ TEST(VpfController, StandingBodiesGetTheDodgesBerthButNotOneAtTheGoal)
   EXPECT_TRUE(reached);
 }
 
+TEST(VpfController, AWallSeenInTwoConesIsNoStandingBody)
+{
+  // Driving to a goal 4 m ahead along a wall 0.55 m right of the rim, seen
+  // by the right and front-right sonars at the range of its nearest point
+  // in each cone: two zones, small to compact_object. Returns in how many
+  // frames after the first second, until the goal, the dodge kept a
+  // standing body's berth.
+  auto drive = [](double max_fit_cost) {
+    VpfParams params;
+    params.prediction.enabled = true;
+    params.prediction.standing_range_m = 0.8;
+    params.prediction.standing_max_fit_cost = max_fit_cost;
+    params.prediction.min_clearance_m = 0.5;  // config/vpf.yaml's
+    VpfController c(params, robot());
+    const double wall_y_m = -0.75;
+    hfr::Pose2 pose;
+    double v = 0.0, omega = 0.0;
+    int frames = 0;
+    for (double t = 0.0; t < 12.0; t += DT_S)
+    {
+      hfr::Perception p = eightZones(t);
+      for (const std::size_t i : {std::size_t{6}, std::size_t{7}})
+      {
+        const hfr::SonarConfig& so = robot().sonars[i];
+        const double d = pose.toParent(Vec2(so.x_m, so.y_m)).y() - wall_y_m;
+        // The cone's ray nearest the wall's normal (-y) meets it.
+        const double off = std::max(
+            0.0, std::fabs(hfr::angleDiff(-PI / 2.0, pose.yaw_rad + so.yaw_rad)) - 0.5 * so.fov_rad);
+        if (off >= 1.2) continue;
+        const Vec2 echo = Vec2(so.x_m, so.y_m) + d / std::cos(off) * Vec2(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
+        p.zones[i].decision = hfr::ZoneClass::OBJECT;
+        p.zones[i].range_m = echo.norm();
+        p.zones[i].bearing_rad = std::atan2(echo.y(), echo.x());
+      }
+      const VpfOutput out = c.step(at(pose.x_m, pose.y_m, pose.yaw_rad, t, v, omega), Vec2(4.0, 0.0), p, t);
+      if (out.status == NavStatus::GOAL_REACHED) break;
+      frames += t >= 1.0 && out.standing_bodies > 0 ? 1 : 0;
+      v = out.v_m_s;
+      omega = out.omega_rad_s;
+      advance(pose, v, omega);
+    }
+    return frames;
+  };
+  // Asking no fit (9 sigma^2 an echo is the most), the wall is a body all
+  // the way; with the fit, once the robot has driven along it, it is not.
+  const int without = drive(EchoHistory::MISS_COST);
+  const int with = drive(PredictionParams{}.standing_max_fit_cost);
+  EXPECT_GT(without, 120);  // of about 160 frames
+  EXPECT_LT(with, without / 4);
+}
+
 TEST(VpfController, TheWalkerTrackerTakesAFramesEchoesAfterItsCommand)
 {
   // step() leaves the frame's HUMAN echoes to track(), so that the tracker's

@@ -38,7 +38,8 @@ vpf:
   prediction: {enabled: true, horizon_s: 2.5, min_clearance_m: 0.3, body_radius_m: 0.2, turn_samples: 7,
                arrived_only: true, fit_min_s: 0.7, max_fit_rms_m: 0.05, fit_trim_sigma: 3.5, dodge_range_m: 0.9,
                restart_keep_s: 1.2, restart_believed_s: 0.8, max_reverse_speed_m_s: 0.4, reverse_samples: 3,
-               standing_range_m: 0.7, standing_horizon_s: 1.5, standing_leave_m: 0.03, standing_stop_cost: 2.0}
+               standing_range_m: 0.7, standing_horizon_s: 1.5, standing_leave_m: 0.03, standing_stop_cost: 2.0,
+               standing_max_fit_cost: 3.0, standing_fit_window_s: 1.5}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -89,6 +90,8 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.prediction.standing_horizon_s, 1.5, EQ_TOL);
   EXPECT_NEAR(p.prediction.standing_leave_m, 0.03, EQ_TOL);
   EXPECT_NEAR(p.prediction.standing_stop_cost, 2.0, EQ_TOL);
+  EXPECT_NEAR(p.prediction.standing_max_fit_cost, 3.0, EQ_TOL);
+  EXPECT_NEAR(p.prediction.standing_fit_window_s, 1.5, EQ_TOL);
   EXPECT_NEAR(p.prediction.range_sigma_m, 0.03, EQ_TOL);  // default kept
   EXPECT_NEAR(p.prediction.gate_m, 0.6, EQ_TOL);  // default kept
 }

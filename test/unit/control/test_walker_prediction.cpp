@@ -39,6 +39,8 @@ TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
   p.speed_samples = 1;
   p.body_radius_m = std::nan("");
   p.standing_range_m = -0.1;
+  p.standing_max_fit_cost = -1.0;
+  p.standing_fit_window_s = 3.5;  // more than is kept
   p.standing_horizon_s = 5.0;  // longer than the horizon
   p.standing_leave_m = INFINITY;
   p.standing_stop_cost = -1.0;
@@ -52,6 +54,8 @@ TEST(PredictionParams, DefaultsAreValidAndBadValuesAreNamed)
                               "max_reverse_speed_m_s must be in [0, 2] m/s",
                               "reverse_samples must be in [1, 50]",
                               "standing_range_m must be >= 0 m (0 = off)",
+                              "standing_max_fit_cost must be >= 0 (squared sigmas per echo)",
+                              "standing_fit_window_s must be in (0, 3] s (EchoHistory::KEEP_S)",
                               "standing_horizon_s must be in (0, horizon_s]",
                               "standing_leave_m must be >= 0 m",
                               "standing_stop_cost must be >= 0",
