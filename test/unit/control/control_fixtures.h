@@ -9,7 +9,9 @@
 #include "human_friendly_robot/common/robot_config.h"
 #include "human_friendly_robot/control/vpf_controller.h"
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 namespace hfr::control::test {
@@ -52,6 +54,25 @@ inline void put(Perception& p, ZoneClass decision, double range_m, double bearin
   p.zones[static_cast<size_t>(i)].decision = decision;
   p.zones[static_cast<size_t>(i)].range_m = range_m;
   p.zones[static_cast<size_t>(i)].bearing_rad = bearing_rad;
+}
+
+/// Puts into @p zones what their sonars see from @p pose (odom) of a wall
+/// along x at y = @p wall_y_m below the robot: each OBJECT at the range of
+/// the wall's nearest point in its cone, on its axis; nothing when the
+/// cone's ray nearest the wall's normal is 1.2 rad or more off it.
+inline void putWallBelow(Perception& p, const Pose2& pose, double wall_y_m, std::initializer_list<std::size_t> zones)
+{
+  for (const std::size_t i : zones)
+  {
+    const SonarConfig& so = robot().sonars[i];
+    const double d = pose.toParent(Vec2(so.x_m, so.y_m)).y() - wall_y_m;
+    const double off = std::max(0.0, std::fabs(angleDiff(-PI / 2.0, pose.yaw_rad + so.yaw_rad)) - 0.5 * so.fov_rad);
+    if (off >= 1.2) continue;
+    const Vec2 echo = Vec2(so.x_m, so.y_m) + d / std::cos(off) * Vec2(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
+    p.zones[i].decision = ZoneClass::OBJECT;
+    p.zones[i].range_m = echo.norm();
+    p.zones[i].bearing_rad = std::atan2(echo.y(), echo.x());
+  }
 }
 
 inline RobotState at(double x, double y, double yaw, double stamp_s, double v = 0.0, double omega = 0.0)

@@ -106,18 +106,7 @@ TEST(EchoHistory, AWallDrivenAlongFitsNoStandingBodyAndAPersonDoes)
   const double wall_y_m = -0.9;
   auto wall = [&](const Pose2& pose, double stamp_s) {
     Perception p = hfr::control::test::eightZones(stamp_s);
-    for (const std::size_t i : {std::size_t{6}, std::size_t{7}})
-    {
-      const hfr::SonarConfig& so = robot().sonars[i];
-      const double d = pose.toParent(Vec2(so.x_m, so.y_m)).y() - wall_y_m;
-      // The cone's ray nearest the wall's normal (-y).
-      const double off = std::fabs(hfr::angleDiff(-hfr::PI / 2.0, pose.yaw_rad + so.yaw_rad));
-      const double along = d / std::cos(std::max(0.0, off - 0.5 * so.fov_rad));
-      const Vec2 echo = Vec2(so.x_m, so.y_m) + along * Vec2(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
-      p.zones[i].decision = hfr::ZoneClass::OBJECT;
-      p.zones[i].range_m = echo.norm();
-      p.zones[i].bearing_rad = std::atan2(echo.y(), echo.x());
-    }
+    hfr::control::test::putWallBelow(p, pose, wall_y_m, {6, 7});
     return p;
   };
   const Vec2 body(2.0, -0.3);

@@ -1170,19 +1170,7 @@ TEST(VpfController, AWallSeenInTwoConesIsNoStandingBody)
     for (double t = 0.0; t < 12.0; t += DT_S)
     {
       hfr::Perception p = eightZones(t);
-      for (const std::size_t i : {std::size_t{6}, std::size_t{7}})
-      {
-        const hfr::SonarConfig& so = robot().sonars[i];
-        const double d = pose.toParent(Vec2(so.x_m, so.y_m)).y() - wall_y_m;
-        // The cone's ray nearest the wall's normal (-y) meets it.
-        const double off = std::max(
-            0.0, std::fabs(hfr::angleDiff(-PI / 2.0, pose.yaw_rad + so.yaw_rad)) - 0.5 * so.fov_rad);
-        if (off >= 1.2) continue;
-        const Vec2 echo = Vec2(so.x_m, so.y_m) + d / std::cos(off) * Vec2(std::cos(so.yaw_rad), std::sin(so.yaw_rad));
-        p.zones[i].decision = hfr::ZoneClass::OBJECT;
-        p.zones[i].range_m = echo.norm();
-        p.zones[i].bearing_rad = std::atan2(echo.y(), echo.x());
-      }
+      hfr::control::test::putWallBelow(p, pose, wall_y_m, {6, 7});
       const VpfOutput out = c.step(at(pose.x_m, pose.y_m, pose.yaw_rad, t, v, omega), Vec2(4.0, 0.0), p, t);
       if (out.status == NavStatus::GOAL_REACHED) break;
       frames += t >= 1.0 && out.standing_bodies > 0 ? 1 : 0;
