@@ -560,7 +560,8 @@ bool VpfController::standingBody(const Pose2& pose, double now_s, const Percepti
   // A goal within its berth is the user's to ask for: the VPF goes there
   // (a person walked past the goal at the end of a corridor and stopped).
   if ((goal_local - centre).norm() < p.body_radius_m + robot_.radius_m + p.min_clearance_m) return false;
-  // A wall seen in one or two cones keeps its range as the robot drives along it.
+  // A wall beside the robot, seen in two cones, gives ranges no one standing
+  // disc gives as the robot drives along it.
   return echoes_.fit(pose, raw_range_m_[i] * bearingUnit(z.bearing_rad), now_s - p.standing_fit_window_s)
              .cost_per_echo <= p.standing_max_fit_cost;
 }

@@ -41,8 +41,8 @@ public:
   {
     double bearing_rad = 0.0;  ///< as bearing() [rad]
     /// The best candidate's cost per recorded echo, in squared sigmas, at
-    /// most MISS_COST: near 0 for one standing body, high for a wall the
-    /// robot drove along (its echoes stay at one range as the robot moves).
+    /// most MISS_COST: near 0 for one standing body; high for a wall the
+    /// robot drove along seen in two cones, whose ranges no one disc gives.
     double cost_per_echo = 0.0;
     std::size_t echoes = 0;  ///< recorded echoes within CLUSTER_M
   };
