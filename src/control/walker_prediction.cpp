@@ -463,9 +463,24 @@ void WalkerTracker::refit(WalkerTrack& track, const std::vector<std::pair<double
   track.fit_rms_m = params_.range_sigma_m * std::sqrt(rms2);
 }
 
-PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,
-                                    double robot_radius_m, double v0_m_s, double omega0_rad_s, double v_m_s,
-                                    double omega_rad_s, const PredictionScene& scene)
+namespace {
+
+/// Per standing body, the clearance it must keep: min_clearance_m, or,
+/// nearer already, what it has now less standing_leave_m. The same for
+/// every candidate command, so chooseCommand() works it out once.
+void standingRequired(const PredictionParams& params, double robot_radius_m, const PredictionScene& scene,
+                      std::vector<double>& required_m)
+{
+  const double body_rim_m = params.body_radius_m + robot_radius_m;
+  required_m.clear();
+  for (const Vec2& b : scene.standing)
+    required_m.push_back(std::min(params.min_clearance_m, b.norm() - body_rim_m - params.standing_leave_m));
+}
+
+/// predictClearance() with standingRequired()'s clearances.
+PredictedClearance clearanceOf(const PredictionParams& params, const LimitParams& limits, double robot_radius_m,
+                               double v0_m_s, double omega0_rad_s, double v_m_s, double omega_rad_s,
+                               const PredictionScene& scene, const std::vector<double>& required_m)
 {
   PredictedClearance c{INF, INF};
   if (scene.walker_positions.empty() && scene.standing.empty() && scene.statics.empty()) return c;
@@ -494,25 +509,34 @@ PredictedClearance predictClearance(const PredictionParams& params, const LimitP
     }
     for (const Vec2& s : scene.statics) static2 = std::min(static2, (s - robot).squaredNorm());
     if (t > params.standing_horizon_s + 1e-9) continue;
-    for (const Vec2& b : scene.standing)
-    {
-      // Clear of it at min_clearance_m, or, nearer already, at what it has now less standing_leave_m.
-      const double required_m =
-          std::min(params.min_clearance_m, b.norm() - body_rim_m - params.standing_leave_m);
-      standing_m = std::min(standing_m, (b - robot).norm() - body_rim_m + params.min_clearance_m - required_m);
-    }
+    for (std::size_t i = 0; i < scene.standing.size(); ++i)
+      standing_m = std::min(standing_m,
+                            (scene.standing[i] - robot).norm() - body_rim_m + params.min_clearance_m - required_m[i]);
   }
   c.walkers_m = std::min(std::sqrt(walker2) - body_rim_m, standing_m);
   c.statics_m = std::sqrt(static2) - robot_radius_m;
   return c;
 }
 
+}  // namespace
+
+PredictedClearance predictClearance(const PredictionParams& params, const LimitParams& limits,
+                                    double robot_radius_m, double v0_m_s, double omega0_rad_s, double v_m_s,
+                                    double omega_rad_s, const PredictionScene& scene)
+{
+  std::vector<double> required_m;
+  standingRequired(params, robot_radius_m, scene, required_m);
+  return clearanceOf(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v_m_s, omega_rad_s, scene, required_m);
+}
+
 DodgeChoice chooseCommand(const PredictionParams& params, const LimitParams& limits, double robot_radius_m,
                           double v0_m_s, double omega0_rad_s, double v_m_s, double omega_rad_s,
                           double max_forward_m_s, const PredictionScene& scene)
 {
+  std::vector<double> required_m;
+  standingRequired(params, robot_radius_m, scene, required_m);
   const PredictedClearance own =
-      predictClearance(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v_m_s, omega_rad_s, scene);
+      clearanceOf(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v_m_s, omega_rad_s, scene, required_m);
   DodgeChoice kept{v_m_s, omega_rad_s, false, own.walkers_m};
   if (own.walkers_m >= params.min_clearance_m) return kept;
   const double v_max = std::max(0.0, std::min(limits.max_speed_m_s, max_forward_m_s));
@@ -527,7 +551,7 @@ DodgeChoice chooseCommand(const PredictionParams& params, const LimitParams& lim
                               : params.max_reverse_speed_m_s * i / params.reverse_samples;
       const double omega = limits.max_angular_speed_rad_s * (2.0 * j / (params.turn_samples - 1) - 1.0);
       const PredictedClearance c =
-          predictClearance(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v, omega, scene);
+          clearanceOf(params, limits, robot_radius_m, v0_m_s, omega0_rad_s, v, omega, scene, required_m);
       if (c.statics_m < params.min_static_clearance_m) continue;
       if (c.walkers_m >= params.min_clearance_m)
       {
