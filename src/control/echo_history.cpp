@@ -39,8 +39,11 @@ EchoHistory::Fit EchoHistory::fit(const Pose2& pose, const Vec2& echo_base_m, do
   const Vec2 echo = pose.toParent(echo_base_m);
   const double range = echo_base_m.norm(), centre = pose.yaw_rad + own;
   cluster_.clear();
-  for (const Echo& e : echoes_)
-    if (e.t_s >= since_s && (e.point_m - echo).norm() <= CLUSTER_M) cluster_.push_back(&e);
+  // record() keeps the echoes in time order (it drops those from the future).
+  const auto first =
+      std::partition_point(echoes_.begin(), echoes_.end(), [&](const Echo& e) { return e.t_s < since_s; });
+  for (auto e = first; e != echoes_.end(); ++e)
+    if ((e->point_m - echo).norm() <= CLUSTER_M) cluster_.push_back(&*e);
   // The best candidate on each side (the echo's own bearing counts for both).
   double best_cost[2] = {INF, INF}, best_rad[2] = {centre, centre};
   for (int k = -CANDIDATES_PER_SIDE; k <= CANDIDATES_PER_SIDE; ++k)
