@@ -255,3 +255,24 @@ vpf:
     standing_horizon_s: 1.0
     standing_leave_m: 0.02
     standing_stop_cost: 1.5
+  # Beyond the paper: in a corridor (the nearest echoes to the left and the
+  # right, of things not HUMAN, at most max_width_m apart) the robot follows
+  # a walker ahead who walks its way (a believed track within max_range_m of
+  # the rim, its bearing and its heading within half_angle_rad, walking away
+  # at min_speed_m_s or more, the goal beyond them) instead of going round
+  # them: no V_rephuman or V_roth, the obstacle terms on, the speed held to
+  # theirs plus gain_1_s times the gap beyond gap_m. Anyone else within
+  # max_range_m who closes on the robot turns it off. Going round a slow
+  # walker in a 2.6-3.4 m corridor, where no pass keeps 0.45 m, the robot
+  # drifted to a wall and turned on the spot, again and again. Suite 2024:
+  # turning on the spot 812 -> 702 s (corridor 423 -> 326 s). 18 suites:
+  # corridor time to goal 34.3 -> 32.9 s (1277 -> 1278 of 1278 reached),
+  # overtaking time within 0.45 m 139 -> 61 s and contacts 3 -> 1; all
+  # kinds: human contacts 134 (109 runs) as before, obstacle contacts 8 ->
+  # 4, time within 0.45 m 1.57 -> 1.54 %, success 0.988; gap_m 0.6 / 0.8:
+  # 134 (109) / 136 (110), 1.55 %, corridor 24 / 12 s within 0.45 m (5 s
+  # at 1.0, 7 s before). 300 seeds of the named scenarios unchanged
+  # (docs/benchmark.md, "Thirtieth round").
+  follow:
+    enabled: true
+    gap_m: 1.0

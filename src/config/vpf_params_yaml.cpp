@@ -153,6 +153,16 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   w.get("standing_stop_cost", q.standing_stop_cost);
   w.finish();
 
+  YamlReader fo = r.child("follow");
+  fo.get("enabled", p.follow.enabled);
+  fo.get("max_width_m", p.follow.max_width_m);
+  fo.get("half_angle_rad", p.follow.half_angle_rad);
+  fo.get("max_range_m", p.follow.max_range_m);
+  fo.get("min_speed_m_s", p.follow.min_speed_m_s);
+  fo.get("gap_m", p.follow.gap_m);
+  fo.get("gain_1_s", p.follow.gain_1_s);
+  fo.finish();
+
   r.finish();
 }
 

@@ -626,6 +626,51 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
   omega = d.omega_rad_s;
 }
 
+double VpfController::followCap(const RobotState& state, const Perception& perception, const Vec2& goal_local,
+                                double now_s) const
+{
+  const FollowParams& f = params_.follow;
+  if (!f.enabled || !predicting()) return INF;
+  // A corridor: the nearest echoes on either side, across the heading, of
+  // things not taken for people (people beside are no corridor to follow in).
+  double left_m = INF, right_m = INF;
+  for (const ZoneReport& z : perception.zones)
+  {
+    if (!(z.range_m < INF) || z.decision == ZoneClass::HUMAN ||
+        std::fabs(std::fabs(wrapAngle(z.bearing_rad)) - 0.5 * PI) > 0.25 * PI + 1e-6)
+      continue;
+    const double across = z.range_m * std::sin(z.bearing_rad);
+    if (across > 0.0) left_m = std::min(left_m, across);
+    else right_m = std::min(right_m, -across);
+  }
+  if (!(left_m + right_m <= f.max_width_m)) return INF;
+  const PredictionParams& p = params_.prediction;
+  const double since_s = has_walker_override_ ? 0.0 : std::max(0.0, now_s - walkers_.stampS());
+  // The nearest walker within max_range_m ahead, walking away, with the goal
+  // beyond them; anyone else near who closes on the robot needs the human terms.
+  double cap = INF, followed_m = INF;
+  for (const WalkerTrack& t : has_walker_override_ ? walker_override_ : walkers_.tracks())
+  {
+    if (!has_walker_override_ && (!walkers_.confident(t) || now_s - t.last_s > p.coast_s)) continue;
+    const Vec2 local = state.pose.toLocal(t.position_m + since_s * t.velocity_m_s);
+    const double dist = local.norm();
+    const double gap = dist - robot_.radius_m - p.body_radius_m;
+    if (gap > f.max_range_m || !(dist > 0.0)) continue;
+    const Vec2 u = local / dist, velocity = state.pose.rotateToLocal(t.velocity_m_s);
+    const double away_m_s = velocity.dot(u);
+    if (away_m_s < -f.min_speed_m_s) return INF;
+    // Ahead, walking the robot's way (a track gone astray, its velocity
+    // mirrored across the line of sight, walks elsewhere), the goal beyond them.
+    if (away_m_s < f.min_speed_m_s || std::fabs(std::atan2(local.y(), local.x())) > f.half_angle_rad ||
+        velocity.dot(goal_local) < std::cos(f.half_angle_rad) * velocity.norm() * goal_local.norm() ||
+        goal_local.dot(u) <= dist || dist >= followed_m)
+      continue;
+    followed_m = dist;
+    cap = std::max(0.0, away_m_s + f.gain_1_s * (gap - f.gap_m));
+  }
+  return cap;
+}
+
 double VpfController::sideBearing(const RobotState& state, const Perception& perception,
                                   const Detection& obstacle) const
 {
@@ -703,13 +748,16 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   {
     // A human in A0: human terms only, obstacle terms suppressed, even at the
     // risk of touching the obstacle (the paper's extreme case; but see
-    // obstacleTermsNearHuman()).
+    // obstacleTermsNearHuman()). Following someone along a corridor, the
+    // obstacle terms instead, at the follower's speed.
     out.vpf_case = VpfCase::HUMAN;
-    humanTerms(human, goal_local, perception, now_s, t);
+    out.follow_cap_m_s = followCap(state, perception, goal_local, now_s);
+    out.following = out.follow_cap_m_s < INF;
+    if (!out.following) humanTerms(human, goal_local, perception, now_s, t);
   }
   else if (obstacle.valid)
     out.vpf_case = VpfCase::OBSTACLE;
-  if (obstacle.valid && (!human.valid || obstacleTermsNearHuman(perception, human, obstacle)))
+  if (obstacle.valid && (!human.valid || out.following || obstacleTermsNearHuman(perception, human, obstacle)))
   {
     if (params_.gnron.enabled && d_goal < params_.gnron.influence_m)
       out.gnron_scale = std::pow(d_goal / params_.gnron.influence_m, params_.gnron.exponent);  // Ge & Cui 2000
@@ -773,7 +821,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   const bool reverse = v_rev > 0.0 && c < REVERSE_COS;
   double v = c > 0.0 ? std::min(speed * c, v_mr) : (reverse ? std::max(speed * c, -v_rev) : 0.0);
   double turn = reverse ? wrapAngle(heading - PI) : heading;
-  if (params_.limits.turn_away_from_human && !reverse && human.valid && c < 0.0)
+  if (params_.limits.turn_away_from_human && !reverse && human.valid && !out.following && c < 0.0)
     turn = turnBehind(turn, off_wall_human);
   else
     turn_side_ = 0;
@@ -785,7 +833,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
   limitCommand(state, now_s, v, omega);
 
   // The governor is applied after the ramp: safety caps override smoothness.
-  v = std::min(v, out.speed_cap.max_forward_m_s);
+  v = std::min({v, out.speed_cap.max_forward_m_s, out.follow_cap_m_s});
   if (v < 0.0)
   {
     out.reverse_cap = computeSpeedCap(governor, mirrored(perception), robot_.radius_m);

@@ -69,6 +69,19 @@ std::vector<std::string> GnronParams::validate() const
   return e;
 }
 
+std::vector<std::string> FollowParams::validate() const
+{
+  std::vector<std::string> e;
+  if (!positiveFinite(max_width_m)) e.push_back("max_width_m must be > 0 m");
+  if (!(std::isfinite(half_angle_rad) && half_angle_rad > 0.0 && half_angle_rad <= 0.5 * PI))
+    e.push_back("half_angle_rad must be in (0, pi/2]");
+  if (!positiveFinite(max_range_m)) e.push_back("max_range_m must be > 0 m");
+  if (!(std::isfinite(min_speed_m_s) && min_speed_m_s >= 0.0)) e.push_back("min_speed_m_s must be >= 0 m/s");
+  if (!(std::isfinite(gap_m) && gap_m >= 0.0)) e.push_back("gap_m must be >= 0 m");
+  if (!positiveFinite(gain_1_s)) e.push_back("gain_1_s must be > 0 1/s");
+  return e;
+}
+
 std::vector<std::string> VpfParams::validate() const
 {
   std::vector<std::string> e;
@@ -80,6 +93,7 @@ std::vector<std::string> VpfParams::validate() const
   append("gnron.", gnron.validate(), e);
   append("compact_object.", compact_object.validate(), e);
   append("prediction.", prediction.validate(), e);
+  append("follow.", follow.validate(), e);
   if (!positiveFinite(goal_tolerance_m)) e.push_back("goal_tolerance_m must be > 0 m");
   if (!(std::isfinite(goal_reacquire_m) && goal_reacquire_m >= 0.0)) e.push_back("goal_reacquire_m must be >= 0 m");
   if (!positiveFinite(max_input_age_s)) e.push_back("max_input_age_s must be > 0 s");

@@ -221,6 +221,7 @@ VpfRos::Outgoing VpfRos::makeMessages(const control::VpfOutput& out, const std::
 {
   last_ = out;
   if (out.dodging) ++frames_dodged_;
+  if (out.following) ++frames_following_;
   Outgoing o;
   auto cmd = boost::make_shared<geometry_msgs::Twist>();
   cmd->linear.x = out.v_m_s;
@@ -301,6 +302,7 @@ void VpfRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("walkers tracked", tracker.tracks().size());
   status.add("walkers believed", believed);
   status.add("frames dodged", frames_dodged_);
+  status.add("frames following a walker", frames_following_);
   status.addf("walker tracker update [ms]", "%.3f", track_last_ms_);
   status.addf("walker tracker update, max since last report [ms]", "%.3f", track_max_ms_);
   track_max_ms_ = 0.0;

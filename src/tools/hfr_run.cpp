@@ -225,7 +225,7 @@ void writeTraceRow(std::ostream& out, const hfr::sim::Scenario& sc, const hfr::s
   for (const hfr::ZoneReport& z : per.zones) flags += z.arrived ? (z.planar ? 'b' : 'a') : (z.planar ? 'p' : '.');
   out << head << zones << ',' << moving << ',' << nearest(per.nearest_human) << ',' << nearest(per.nearest_obstacle)
       << ',' << cmd << ',' << humans << terms << ',' << (c.escaping ? 1 : 0) << ',' << (c.dodging ? 1 : 0) << ','
-      << c.standing_bodies << ',' << walkers << ',' << flags << ',' << tracks << '\n';
+      << c.standing_bodies << ',' << walkers << ',' << flags << ',' << tracks << ',' << (c.following ? 1 : 0) << '\n';
 }
 
 int usage(const char* why)
@@ -409,7 +409,7 @@ int main(int argc, char** argv)
     }
     *trace << "scenario,seed,t_s,x_m,y_m,yaw_rad,zones,moving,human_r_m,human_b_rad,obstacle_r_m,obstacle_b_rad,"
               "v_m_s,omega_rad_s,case,status,cap_m_s,cap_cause,humans_xy_m,v_a,v_rep_human,v_rot_human,v_sum,escaping,"
-              "dodging,standing,walkers_xy_v,arrived_planar,tracks\n";
+              "dodging,standing,walkers_xy_v,arrived_planar,tracks,following\n";
   }
   if (!o.summary_only)
     std::printf("%-28s %5s %6s %8s %7s %7s %9s %8s  %s\n", "scenario", "seed", "goal", "time_s", "h_cont", "o_cont",

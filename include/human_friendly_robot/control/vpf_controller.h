@@ -92,6 +92,10 @@ struct VpfOutput
   /// Predicted clearance from walkers of the command before the governor [m]; +inf without walkers.
   double predicted_clearance_m = std::numeric_limits<double>::infinity();
   int standing_bodies = 0;           ///< echoes the dodge kept clear of as standing bodies (PredictionParams)
+  /// Following a walker ahead in a corridor (FollowParams): no human terms,
+  /// the speed held to follow_cap_m_s.
+  bool following = false;
+  double follow_cap_m_s = std::numeric_limits<double>::infinity();  ///< [m/s]; +inf unless following
   StuckKind stuck = StuckKind::NONE; ///< failure detected in this step
 };
 
@@ -239,6 +243,10 @@ private:
   /// its centre at @p centre (base_link), the robot at @p pose (odom) at @p now_s?
   bool standingBody(const Pose2& pose, double now_s, const Perception& perception, std::size_t i, const Vec2& centre,
                     const Vec2& goal_local) const;
+  /// The speed that follows the nearest walker ahead in a corridor
+  /// (FollowParams), or +inf when there is none to follow.
+  double followCap(const RobotState& state, const Perception& perception, const Vec2& goal_local,
+                   double now_s) const;
   void limitCommand(const RobotState& state, double now_s, double& v, double& omega);
 
   VpfParams params_;

@@ -61,6 +61,29 @@ struct CompactObjectParams
   std::vector<std::string> validate() const;
 };
 
+/// Beyond the paper: in a corridor the robot follows a person who walks
+/// ahead of it toward its goal instead of going round them (PredictionParams::
+/// enabled: the person is a walker track). V_rephuman and V_roth, which push
+/// it into the walls and turn it on the spot when there is no room to pass,
+/// give way to the obstacle terms, and its speed is held to the person's plus
+/// gain_1_s times how much farther than gap_m they are.
+struct FollowParams
+{
+  bool enabled = false;            ///< false: the human terms go round everyone in A0
+  /// A corridor: the nearest echoes to the left and to the right (zones with
+  /// bearings within +-45 deg of +-90 deg, distances across the heading)
+  /// are together at most this far apart [m], > 0.
+  double max_width_m = 3.5;
+  double half_angle_rad = 0.6;     ///< "ahead": the walker's bearing within this [rad], in (0, pi/2]
+  double max_range_m = 2.0;        ///< the walker's body at most this far from the robot's rim [m], > 0
+  double min_speed_m_s = 0.05;     ///< walking away from the robot at least this fast [m/s], >= 0
+  double gap_m = 1.0;              ///< rim to the walker's body kept [m], >= 0
+  double gain_1_s = 1.0;           ///< speed per metre beyond gap_m [1/s], > 0
+
+  /// Every problem with the values; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
 /// The whole controller configuration.
 struct VpfParams
 {
@@ -72,6 +95,7 @@ struct VpfParams
   GnronParams gnron;            ///< repulsion scaled down near the goal (beyond the paper)
   CompactObjectParams compact_object;  ///< a wider berth from small things ahead and beside (beyond the paper)
   PredictionParams prediction;  ///< walkers' paths predicted, commands kept clear of them (beyond the paper)
+  FollowParams follow;          ///< in a corridor, follow a person walking ahead (beyond the paper)
   /// The paper's human priority. false is the benchmark baseline "VPF without
   /// human priority": every zone decided HUMAN is treated as OBJECT, so there
   /// is no human zone A0, no human terms (all repulsion uses the obstacle gain),

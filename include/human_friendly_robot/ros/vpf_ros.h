@@ -90,6 +90,7 @@ private:
   uint64_t refused_goals_ = 0;
   uint64_t stale_stops_ = 0;
   uint64_t frames_dodged_ = 0;
+  uint64_t frames_following_ = 0;  // following a walker ahead (control::FollowParams)
   double track_last_ms_ = 0.0;  // the walker tracker's last update (VpfController::track())
   double track_max_ms_ = 0.0;   // its longest since the last diagnostics report
 

@@ -1294,3 +1294,117 @@ TEST(VpfController, PredictionParamsAreValidated)
     EXPECT_EQ(eq[0].rfind("prediction.dodge_range_m", 0), 0u) << eq[0];
   }
 }
+
+namespace {
+
+// A corridor 2.0 m wide (walls 0.7 m to the left, in A1, and 1.3 m to the
+// right, OBJECT) with a person ahead of the robot, @p beyond_gap_m further
+// from its rim than follow.gap_m (HUMAN, in A0), whom the walker tracker
+// follows at @p velocity; the goal 5 m ahead unless given.
+struct Corridor
+{
+  VpfParams params;
+  std::vector<WalkerTrack> walkers;
+  hfr::Perception perception = eightZones(0.0);
+  Vec2 goal = Vec2(5.0, 0.0);
+
+  explicit Corridor(const Vec2& velocity, double beyond_gap_m = 0.2)
+  {
+    params.prediction.enabled = true;
+    params.follow.enabled = true;
+    params.human_zone.zone.radius_m = 1.6;  // config/vpf.yaml's A0
+    const double centre_m = robot().radius_m + params.follow.gap_m + beyond_gap_m + params.prediction.body_radius_m;
+    walkers.push_back(WalkerTrack{Vec2(centre_m, 0.0), velocity, -INF, INF});
+    put(perception, hfr::ZoneClass::HUMAN, centre_m - params.prediction.body_radius_m, 0.0);
+    put(perception, hfr::ZoneClass::OBJECT, 0.7, PI / 2.0);
+    put(perception, hfr::ZoneClass::OBJECT, 1.3, -PI / 2.0);
+  }
+
+  VpfOutput step(double v_m_s = 0.0) const { return stepWithWalkers(params, walkers, goal, perception, v_m_s); }
+
+  /// The command after 2 s of the same inputs, the robot standing at the origin.
+  VpfOutput settled() const
+  {
+    VpfController c(params, robot());
+    c.overrideWalkers(walkers);
+    double t = 0.0;
+    return repeat(c, at(0.0, 0.0, 0.0, 0.0), goal, perception, 40, t);
+  }
+};
+
+}  // namespace
+
+TEST(VpfController, FollowsAWalkerAheadInACorridorInsteadOfGoingRound)
+{
+  const Corridor corridor(Vec2(0.2, 0.0));
+  const VpfOutput out = corridor.step();
+  ASSERT_EQ(out.vpf_case, VpfCase::HUMAN);
+  EXPECT_TRUE(out.following);
+  EXPECT_EQ(out.terms.v_rep_human, Vec2::Zero());
+  EXPECT_EQ(out.terms.v_rot_human, Vec2::Zero());
+  EXPECT_LT(out.terms.v_rep.y(), 0.0);  // the left wall's terms act instead
+  // The walker's 0.2 m/s plus gain_1_s (1 / s) times the 0.2 m beyond gap_m.
+  EXPECT_NEAR(out.follow_cap_m_s, 0.4, EQ_TOL);
+  EXPECT_LE(out.v_m_s, out.follow_cap_m_s);
+  // At gap_m the robot keeps their pace; nearer it waits for them.
+  const VpfOutput paced = Corridor(Vec2(0.2, 0.0), 0.0).settled();
+  EXPECT_TRUE(paced.following);
+  EXPECT_NEAR(paced.v_m_s, std::min(0.2, paced.speed_cap.max_forward_m_s), CMD_TOL);
+  EXPECT_EQ(Corridor(Vec2(0.2, 0.0), -0.3).settled().v_m_s, 0.0);
+}
+
+TEST(VpfController, GoesRoundWhoeverItShouldNotFollow)
+{
+  auto goesRound = [](const Corridor& corridor, const std::string& why) {
+    SCOPED_TRACE(why);
+    const VpfOutput out = corridor.step();
+    EXPECT_EQ(out.vpf_case, VpfCase::HUMAN);
+    EXPECT_FALSE(out.following);
+    EXPECT_TRUE(std::isinf(out.follow_cap_m_s));
+    EXPECT_GT(out.terms.v_rep_human.norm(), 0.0);
+  };
+  Corridor off(Vec2(0.2, 0.0));
+  off.params.follow.enabled = false;
+  goesRound(off, "follow disabled");
+  Corridor open(Vec2(0.2, 0.0));
+  open.perception.zones[6] = eightZones(0.0).zones[6];
+  goesRound(open, "a wall on one side only");
+  Corridor people(Vec2(0.2, 0.0));
+  people.perception.zones[2].decision = people.perception.zones[6].decision = hfr::ZoneClass::HUMAN;
+  goesRound(people, "people on both sides, not walls");
+  goesRound(Corridor(Vec2(-0.2, 0.0)), "walking at the robot");
+  goesRound(Corridor(Vec2(0.0, 0.3)), "walking across");
+  goesRound(Corridor(Vec2(0.2, 0.3)), "walking away, but not the robot's way");
+  Corridor before(Vec2(0.2, 0.0));
+  before.goal = Vec2(1.0, 0.0);
+  goesRound(before, "the goal before them");
+  Corridor closing(Vec2(0.2, 0.0));
+  closing.walkers.push_back(WalkerTrack{Vec2(-1.2, 0.0), Vec2(0.5, 0.0), -INF, INF});
+  goesRound(closing, "someone else closing from behind");
+  Corridor far(Vec2(0.2, 0.0));
+  far.params.follow.max_range_m = 0.9;
+  goesRound(far, "beyond max_range_m");
+}
+
+TEST(VpfController, FollowParamsAreValidated)
+{
+  EXPECT_TRUE(FollowParams{}.validate().empty());
+  auto problems = [](const std::function<void(FollowParams&)>& set) {
+    VpfParams p;
+    set(p.follow);
+    return p.validate();
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [set, key] : std::vector<std::pair<std::function<void(FollowParams&)>, std::string>>{
+           {[](FollowParams& f) { f.max_width_m = 0.0; }, "follow.max_width_m"},
+           {[](FollowParams& f) { f.half_angle_rad = 2.0; }, "follow.half_angle_rad"},
+           {[&](FollowParams& f) { f.max_range_m = nan; }, "follow.max_range_m"},
+           {[](FollowParams& f) { f.min_speed_m_s = -0.1; }, "follow.min_speed_m_s"},
+           {[](FollowParams& f) { f.gap_m = -0.1; }, "follow.gap_m"},
+           {[](FollowParams& f) { f.gain_1_s = 0.0; }, "follow.gain_1_s"}})
+  {
+    const std::vector<std::string> e = problems(set);
+    ASSERT_EQ(e.size(), 1u) << key;
+    EXPECT_EQ(e[0].rfind(key, 0), 0u) << e[0];
+  }
+}

@@ -40,6 +40,8 @@ vpf:
                restart_keep_s: 1.2, restart_believed_s: 0.8, max_reverse_speed_m_s: 0.4, reverse_samples: 3,
                standing_range_m: 0.7, standing_horizon_s: 1.5, standing_leave_m: 0.03, standing_stop_cost: 2.0,
                standing_max_fit_cost: 3.0, standing_fit_window_s: 1.5}
+  follow: {enabled: true, max_width_m: 3.0, half_angle_rad: 0.5, max_range_m: 1.5, min_speed_m_s: 0.1,
+           gap_m: 0.6, gain_1_s: 2.0}
 robot: {radius_m: 0.2}
 )");
   const control::VpfParams p = config::loadVpfParams(root, "test.yaml", RobotConfig::reference());
@@ -94,6 +96,13 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.prediction.standing_fit_window_s, 1.5, EQ_TOL);
   EXPECT_NEAR(p.prediction.range_sigma_m, 0.03, EQ_TOL);  // default kept
   EXPECT_NEAR(p.prediction.gate_m, 0.6, EQ_TOL);  // default kept
+  EXPECT_TRUE(p.follow.enabled);
+  EXPECT_NEAR(p.follow.max_width_m, 3.0, EQ_TOL);
+  EXPECT_NEAR(p.follow.half_angle_rad, 0.5, EQ_TOL);
+  EXPECT_NEAR(p.follow.max_range_m, 1.5, EQ_TOL);
+  EXPECT_NEAR(p.follow.min_speed_m_s, 0.1, EQ_TOL);
+  EXPECT_NEAR(p.follow.gap_m, 0.6, EQ_TOL);
+  EXPECT_NEAR(p.follow.gain_1_s, 2.0, EQ_TOL);
 }
 
 TEST(VpfParamsYaml, EmptyGivesDefaults)
@@ -112,6 +121,7 @@ vpf:
   human_zone: {zone: {radius_m: 0.2}}
   governor: {enabled: yes}
   prediction: {step_s: 5.0, sonar: 1}
+  follow: {gap_m: -1.0}
 )");
   try
   {
@@ -121,7 +131,8 @@ vpf:
   catch (const config::ConfigError& e)
   {
     const std::string all = allErrors(e);
-    EXPECT_EQ(e.errors().size(), 6u) << all;
+    EXPECT_EQ(e.errors().size(), 7u) << all;
+    EXPECT_NE(all.find("follow.gap_m must be >= 0 m"), std::string::npos) << all;
     EXPECT_NE(all.find("vpf.prediction.sonar: unknown key"), std::string::npos) << all;
     EXPECT_NE(all.find("prediction.step_s must be in (0, horizon_s]"), std::string::npos) << all;
     EXPECT_NE(all.find("vpf.yaml: vpf.goal_tolerance_m: expected a number"), std::string::npos) << all;
