@@ -302,6 +302,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_avoidability.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_avoidability --gtest_output=xml:${_av_xml}"
     DEPENDENCIES hfr_avoidability)
 
+  # hfr_generate draws every kind, both ways of the corridor kind.
+  set(_gen_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-generate.xml)
+  catkin_run_tests_target(rosunit generate rosunit-generate.xml
+    COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/python/test_generate.py ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/hfr_generate --gtest_output=xml:${_gen_xml}"
+    DEPENDENCIES hfr_generate)
+
   # scripts/compare_suites sums what hfr_run reports.
   set(_cs_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-compare_suites.xml)
   catkin_run_tests_target(rosunit compare_suites rosunit-compare_suites.xml

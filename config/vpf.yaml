@@ -271,8 +271,11 @@ vpf:
   # kinds: human contacts 134 (109 runs) as before, obstacle contacts 8 ->
   # 4, time within 0.45 m 1.57 -> 1.54 %, success 0.988; gap_m 0.6 / 0.8:
   # 134 (109) / 136 (110), 1.55 %, corridor 24 / 12 s within 0.45 m (5 s
-  # at 1.0, 7 s before). 300 seeds of the named scenarios unchanged
-  # (docs/benchmark.md, "Thirtieth round").
+  # at 1.0, 7 s before). These are the old suites, whose corridor runs all
+  # had such a walker; on the corrected ones (hfr_generate's head-on
+  # corridor walker) neutral: 189 (150) -> 186 (149) contacts, 2.20 %
+  # both, corridor time to goal 27.0 -> 26.6 s. 300 seeds of the named
+  # scenarios unchanged (docs/benchmark.md, "Thirtieth round").
   follow:
     enabled: true
     gap_m: 1.0

@@ -128,8 +128,8 @@ void drawKind(Gen& g, Draw& d)
     const bool same_way = g.b(0.3);
     if (same_way)
       d.humans.push_back(Human{g.u(3.0, 4.0), 0.5 * d.h, 0.25, g.u(0.15, 0.3), {{9.6, 0.5 * d.h}}});
-    else
-      d.humans.push_back(Human{9.2, 0.5 * d.h + g.u(-0.3, 0.3), 0.25, g.u(0.3, 0.7), {{0.6, 0.5 * d.h}}});
+    else  // head-on, from beyond the goal (at 9.2 the start was within 0.5 m of it: every draw was redrawn)
+      d.humans.push_back(Human{9.6, 0.5 * d.h + g.u(-0.3, 0.3), 0.25, g.u(0.3, 0.7), {{0.6, 0.5 * d.h}}});
     if (g.b(0.5))
       d.obstacles.push_back("{type: box, center: [" + num(g.u(3.0, 6.0)) + ", 0.15], size: [" + num(g.u(0.6, 1.2)) +
                             ", 0.3]}");
