@@ -24,8 +24,13 @@ vpf:
     # Gain of V_roth (eq. 10 form; default 0.5 like V_rot). A differential
     # drive cannot sidestep, it must turn and drive aside: the tangential term
     # has to outweigh the (governor-shaped) attraction while the person is
-    # still ~1.5 m away.
-    human_rotation_gain: 3.0
+    # still ~1.5 m away. 4.0 (and human_pass_gain below 4.0, was 3.0 for
+    # both) since the thirty-first round: 18 corrected suites 186 (149) ->
+    # 163 (135) human contacts, 2.20 -> 1.82 % within 0.45 m; eight suites
+    # no round was tuned on (seeds 201-208) 74 (64) -> 69 (56), 2.06 ->
+    # 1.86 %; the paper's scenario 215 -> 238 of 300 seeds, standing_person
+    # 278 -> 268 (docs/benchmark.md).
+    human_rotation_gain: 4.0
     # Commit to the side chosen when a person enters A0 (1 = never flip while
     # the human case lasts): the nearest HUMAN echo jumps between zones (PIR
     # evidence also lands on walls next to a person) and re-deciding the side
@@ -50,6 +55,7 @@ vpf:
     # head_on_corridor a seed, 1.6 m all of them (docs/benchmark.md,
     # "Twelfth round").
     human_pass_range_m: 2.2
+    human_pass_gain: 4.0          # V_roth's gain outside A0, up to human_pass_range_m (see human_rotation_gain)
     # The paper's rule (no obstacle terms while a human is in A0) except for
     # something small (compact_object/max_zones echo zones: a post, or a
     # PIR-blind person fusion takes for an object, not a wall) in the front
