@@ -56,6 +56,16 @@ vpf:
     # "Twelfth round").
     human_pass_range_m: 2.2
     human_pass_gain: 4.0          # V_roth's gain outside A0, up to human_pass_range_m (see human_rotation_gain)
+    # V_roth's side for a believed walker (vpf/prediction) walking across the
+    # heading faster than this, and faster across than along it: behind
+    # them, not the goal's side, which sent the robot along ahead of people
+    # crossing its way. 18 suites: time within 0.45 m 1.82 -> 1.74 %
+    # (crossing kind 746 -> 634 s), human contacts 163 -> 164; eight new
+    # suites 1.86 -> 1.75 % (crossing 320 -> 243 s), 69 -> 72; the paper's
+    # scenario 238 -> 223 of 300 seeds (contacts 11 -> 4, passes at 0.24-
+    # 0.29 m 62 -> 77); 0.1 and 0.3 m/s alike (docs/benchmark.md,
+    # "Thirty-first round").
+    human_side_behind_min_m_s: 0.2
     # The paper's rule (no obstacle terms while a human is in A0) except for
     # something small (compact_object/max_zones echo zones: a post, or a
     # PIR-blind person fusion takes for an object, not a wall) in the front

@@ -28,6 +28,7 @@ void readKeys(YamlReader& r, control::VpfParams& p)
   f.get("human_rotation_ahead_only", p.field.human_rotation_ahead_only);
   f.get("human_pass_range_m", p.field.human_pass_range_m);
   f.get("human_pass_half_angle_rad", p.field.human_pass_half_angle_rad);
+  f.get("human_side_behind_min_m_s", p.field.human_side_behind_min_m_s);
   f.get("human_pass_gain", p.field.human_pass_gain);
   f.get("obstacle_ahead_near_human_rad", p.field.obstacle_ahead_near_human_rad);
   f.get("opposite_obstacle_min_rad", p.field.opposite_obstacle_min_rad);

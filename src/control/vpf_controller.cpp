@@ -211,15 +211,32 @@ void VpfController::findDetections(const Perception& perception, Detection& huma
       opposite = d;
 }
 
-void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception,
-                               double now_s, VpfTerms& t)
+template <class F>
+void VpfController::forEachWalker(const RobotState& state, double now_s, F&& f) const
+{
+  // The tracker's tracks are of the frames before this one (track()); an
+  // override is given for this one (hfr_run --walker-truth moves the
+  // tracker's tracks it corrects on itself).
+  const double since_s = has_walker_override_ ? 0.0 : std::max(0.0, now_s - walkers_.stampS());
+  for (const WalkerTrack& t : has_walker_override_ ? walker_override_ : walkers_.tracks())
+  {
+    // A track unseen beyond coast_s is one the tracker drops on this frame.
+    if (!has_walker_override_ && (!walkers_.confident(t) || now_s - t.last_s > params_.prediction.coast_s))
+      continue;
+    f(t, state.pose.toLocal(t.position_m + since_s * t.velocity_m_s), state.pose.rotateToLocal(t.velocity_m_s));
+  }
+}
+
+void VpfController::humanTerms(const RobotState& state, const Detection& nearest, const Vec2& goal_local,
+                               const Perception& perception, double now_s, VpfTerms& t)
 {
   const FieldParams& f = params_.field;
   if (!f.sum_human_terms || humans_.size() <= 1)
   {
-    const int side = human_side_.selectPreferred(now_s, goalSide(nearest.bearing_rad, goal_local),
-                                                 f.human_rotation_hysteresis, f.rotation_side_memory_s,
-                                                 f.rotation_hysteresis, freerSide(perception));
+    const double preference = humanSidePreference(state, perception, nearest, goal_local, now_s);
+    const int side = human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis,
+                                                 f.rotation_side_memory_s, f.rotation_hysteresis,
+                                                 freerSide(perception));
     t.v_rep_human = repulsiveVelocity(f.human_gain, nearest.clearance_m, nearest.bearing_rad, f.human_decay_m,
                                       f.min_distance_m);  // V_rephuman, eq. 9
     t.v_rot_human = rotationAheadWeight(nearest.bearing_rad) *
@@ -239,7 +256,7 @@ void VpfController::humanTerms(const Detection& nearest, const Vec2& goal_local,
   }
   const double preference = (std::fabs(lateral) > MIN_CROWD_PREFERENCE && total > 0.0)
                                 ? -lateral / total
-                                : goalSide(h0.bearing_rad, goal_local);
+                                : humanSidePreference(state, perception, h0, goal_local, now_s);
   const int side = human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis,
                                                f.rotation_side_memory_s, f.rotation_hysteresis,
                                                freerSide(perception));
@@ -269,7 +286,8 @@ bool VpfController::obstacleTermsNearHuman(const Perception& perception, const D
          clusterSize(perception, i) <= params_.compact_object.max_zones;
 }
 
-void VpfController::passTerm(const Perception& perception, const Vec2& goal_local, double now_s, VpfTerms& t)
+void VpfController::passTerm(const RobotState& state, const Perception& perception, const Vec2& goal_local,
+                             double now_s, VpfTerms& t)
 {
   const FieldParams& f = params_.field;
   if (!(f.human_pass_range_m > 0.0)) return;
@@ -283,12 +301,42 @@ void VpfController::passTerm(const Perception& perception, const Vec2& goal_loca
       ahead = Detection{true, clearance, z.bearing_rad};
   }
   if (!ahead.valid) return;
-  const int side = human_side_.selectPreferred(now_s, goalSide(ahead.bearing_rad, goal_local),
-                                               f.human_rotation_hysteresis, f.rotation_side_memory_s,
-                                               f.rotation_hysteresis, freerSide(perception));
+  const double preference = humanSidePreference(state, perception, ahead, goal_local, now_s);
+  const int side = human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis,
+                                               f.rotation_side_memory_s, f.rotation_hysteresis,
+                                               freerSide(perception));
   t.v_rot_human = rotationAheadWeight(ahead.bearing_rad) *
                   rotationalVelocity(f.human_pass_gain, ahead.clearance_m, ahead.bearing_rad, f.human_decay_m,
                                      f.min_distance_m, side);
+}
+
+double VpfController::humanSidePreference(const RobotState& state, const Perception& perception,
+                                          const Detection& person, const Vec2& goal_local, double now_s) const
+{
+  const double goal_side = goalSide(person.bearing_rad, goal_local);
+  const double min_m_s = params_.field.human_side_behind_min_m_s;
+  if (!(min_m_s > 0.0) || !predicting() || perception.zones.empty()) return goal_side;
+  // The walker whose body lies a body radius beyond the echo, in its zone.
+  const PredictionParams& p = params_.prediction;
+  const double centre_m = person.clearance_m + robot_.radius_m + p.body_radius_m;
+  const double half_zone_rad = PI / static_cast<double>(perception.zones.size());
+  double best_m = INF, across_m_s = 0.0, along_m_s = 0.0;
+  forEachWalker(state, now_s, [&](const WalkerTrack&, const Vec2& local, const Vec2& velocity) {
+    const double r = local.norm();
+    if (!(r > 0.0) || std::fabs(r - centre_m) > p.gate_m ||
+        std::fabs(angleDiff(std::atan2(local.y(), local.x()), person.bearing_rad)) > half_zone_rad)
+      return;
+    const double d = (local - centre_m * bearingUnit(person.bearing_rad)).norm();
+    if (d >= best_m) return;
+    best_m = d;
+    across_m_s = velocity.y();
+    along_m_s = velocity.x();
+  });
+  // Across the heading (someone walking at the robot, or its way, is passed
+  // on the goal's side); walking to the robot's left, they are passed to the
+  // right of where they are (clockwise round them), behind them.
+  if (std::fabs(across_m_s) < min_m_s || std::fabs(across_m_s) < std::fabs(along_m_s)) return goal_side;
+  return across_m_s > 0.0 ? -1.0 : 1.0;
 }
 
 double VpfController::rotationAheadWeight(double bearing_rad) const
@@ -570,31 +618,23 @@ void VpfController::dodgeWalkers(const RobotState& state, const Perception& perc
                                  double now_s, VpfOutput& out, double& v, double& omega)
 {
   const PredictionParams& p = params_.prediction;
-  // The tracker's tracks are of the frames before this one (track()); an
-  // override is given for this one (hfr_run --walker-truth moves the
-  // tracker's tracks it corrects on itself).
-  const double since_s = has_walker_override_ ? 0.0 : std::max(0.0, now_s - walkers_.stampS());
   PredictionScene& scene = walker_scene_;
   scene.walker_positions.clear();
   scene.walker_velocities.clear();
   scene.walker_paths.clear();
   scene.standing.clear();
   scene.statics.clear();
-  for (const WalkerTrack& t : has_walker_override_ ? walker_override_ : walkers_.tracks())
-  {
+  forEachWalker(state, now_s, [&](const WalkerTrack& t, const Vec2& local, const Vec2& velocity) {
     // Someone standing whose path goes on is a walker too.
     const bool moves = t.velocity_m_s.norm() >= p.min_walker_speed_m_s ||
                        (!t.path_m.empty() &&
                         (t.path_m.back() - t.position_m).norm() >= p.min_walker_speed_m_s * p.horizon_s);
-    // A track unseen beyond coast_s is one the tracker drops on this frame.
-    if ((!has_walker_override_ && (!walkers_.confident(t) || now_s - t.last_s > p.coast_s)) || !moves) continue;
-    const Vec2 local = state.pose.toLocal(t.position_m + since_s * t.velocity_m_s);
-    if (local.norm() - robot_.radius_m - p.body_radius_m > p.dodge_range_m) continue;
+    if (!moves || local.norm() - robot_.radius_m - p.body_radius_m > p.dodge_range_m) return;
     scene.walker_positions.push_back(local);
-    scene.walker_velocities.push_back(state.pose.rotateToLocal(t.velocity_m_s));
+    scene.walker_velocities.push_back(velocity);
     scene.walker_paths.emplace_back();
     for (const Vec2& q : t.path_m) scene.walker_paths.back().push_back(state.pose.toLocal(q));
-  }
+  });
   if (scene.walker_positions.empty() && !(p.standing_range_m > 0.0)) return;
   // Everything else the sonars see stands still; a walker's own echo is not
   // something to keep clear of twice (a standing body's is: the static
@@ -645,30 +685,27 @@ double VpfController::followCap(const RobotState& state, const Perception& perce
   }
   if (!(left_m + right_m <= f.max_width_m)) return INF;
   const PredictionParams& p = params_.prediction;
-  const double since_s = has_walker_override_ ? 0.0 : std::max(0.0, now_s - walkers_.stampS());
   // The nearest walker within max_range_m ahead, walking away, with the goal
   // beyond them; anyone else near who closes on the robot needs the human terms.
   double cap = INF, followed_m = INF;
-  for (const WalkerTrack& t : has_walker_override_ ? walker_override_ : walkers_.tracks())
-  {
-    if (!has_walker_override_ && (!walkers_.confident(t) || now_s - t.last_s > p.coast_s)) continue;
-    const Vec2 local = state.pose.toLocal(t.position_m + since_s * t.velocity_m_s);
+  bool closing = false;
+  forEachWalker(state, now_s, [&](const WalkerTrack&, const Vec2& local, const Vec2& velocity) {
     const double dist = local.norm();
     const double gap = dist - robot_.radius_m - p.body_radius_m;
-    if (gap > f.max_range_m || !(dist > 0.0)) continue;
-    const Vec2 u = local / dist, velocity = state.pose.rotateToLocal(t.velocity_m_s);
+    if (gap > f.max_range_m || !(dist > 0.0)) return;
+    const Vec2 u = local / dist;
     const double away_m_s = velocity.dot(u);
-    if (away_m_s < -f.min_speed_m_s) return INF;
+    closing = closing || away_m_s < -f.min_speed_m_s;
     // Ahead, walking the robot's way (a track gone astray, its velocity
     // mirrored across the line of sight, walks elsewhere), the goal beyond them.
     if (away_m_s < f.min_speed_m_s || std::fabs(std::atan2(local.y(), local.x())) > f.half_angle_rad ||
         velocity.dot(goal_local) < std::cos(f.half_angle_rad) * velocity.norm() * goal_local.norm() ||
         goal_local.dot(u) <= dist || dist >= followed_m)
-      continue;
+      return;
     followed_m = dist;
     cap = std::max(0.0, away_m_s + f.gain_1_s * (gap - f.gap_m));
-  }
-  return cap;
+  });
+  return closing ? INF : cap;
 }
 
 double VpfController::sideBearing(const RobotState& state, const Perception& perception,
@@ -753,7 +790,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
     out.vpf_case = VpfCase::HUMAN;
     out.follow_cap_m_s = followCap(state, perception, goal_local, now_s);
     out.following = out.follow_cap_m_s < INF;
-    if (!out.following) humanTerms(human, goal_local, perception, now_s, t);
+    if (!out.following) humanTerms(state, human, goal_local, perception, now_s, t);
   }
   else if (obstacle.valid)
     out.vpf_case = VpfCase::OBSTACLE;
@@ -777,7 +814,7 @@ VpfOutput VpfController::move(VpfOutput out, const RobotState& state, const Vec2
                                                    f.obstacle_decay_m, f.min_distance_m, side);  // V_rot, eq. 10
   }
   // Beyond the paper: start going round a person ahead before they reach A0.
-  if (!human.valid) passTerm(perception, goal_local, now_s, t);
+  if (!human.valid) passTerm(state, perception, goal_local, now_s, t);
 
   // Escape (beyond the paper): the attraction that led into the trap is
   // replaced by motion along one obstacle's boundary (BoundaryFollower; or,

@@ -30,6 +30,8 @@ std::vector<std::string> FieldParams::validate() const
   if (!(std::isfinite(human_pass_half_angle_rad) && human_pass_half_angle_rad > 0.0 &&
         human_pass_half_angle_rad <= 0.5 * PI))
     e.push_back("human_pass_half_angle_rad must be in (0, pi/2]");
+  if (!(std::isfinite(human_side_behind_min_m_s) && human_side_behind_min_m_s >= 0.0))
+    e.push_back("human_side_behind_min_m_s must be >= 0 m/s");
   if (!(std::isfinite(obstacle_ahead_near_human_rad) && obstacle_ahead_near_human_rad >= 0.0 &&
         obstacle_ahead_near_human_rad <= PI))
     e.push_back("obstacle_ahead_near_human_rad must be in [0, pi]");

@@ -226,10 +226,21 @@ private:
   /// The obstacle terms act in the human case too (FieldParams::obstacle_ahead_near_human_rad).
   bool obstacleTermsNearHuman(const Perception& perception, const Detection& human, const Detection& obstacle) const;
   /// The human case of eq. 11 (V_rephuman, V_roth) into @p terms.
-  void humanTerms(const Detection& nearest, const Vec2& goal_local, const Perception& perception, double now_s,
-                  VpfTerms& terms);
+  void humanTerms(const RobotState& state, const Detection& nearest, const Vec2& goal_local,
+                  const Perception& perception, double now_s, VpfTerms& terms);
   /// V_roth for the nearest person ahead outside A0 (FieldParams::human_pass_range_m).
-  void passTerm(const Perception& perception, const Vec2& goal_local, double now_s, VpfTerms& terms);
+  void passTerm(const RobotState& state, const Perception& perception, const Vec2& goal_local, double now_s,
+                VpfTerms& terms);
+  /// Which side V_roth should pass @p person on, in [-1, 1] (> 0: counter-
+  /// clockwise): behind a believed walker crossing the line of sight
+  /// (FieldParams::human_side_behind_min_m_s), else the goal's side.
+  double humanSidePreference(const RobotState& state, const Perception& perception, const Detection& person,
+                             const Vec2& goal_local, double now_s) const;
+  /// Calls @p f(track, position, velocity) with base_link position and
+  /// velocity [m, m/s] for every walker track the prediction may use now:
+  /// confident and not due to be dropped (every overrideWalkers() track).
+  template <class F>
+  void forEachWalker(const RobotState& state, double now_s, F&& f) const;
   /// Cuts V_a's component toward every HUMAN zone to the governor's approach cap.
   void shapeAttraction(const Perception& perception, Vec2& v_a) const;
   /// Removes V_sum's component toward every non-HUMAN echo inside the governor's slide band.

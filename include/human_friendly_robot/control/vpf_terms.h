@@ -37,6 +37,15 @@ struct FieldParams
   double human_pass_range_m = 0.0;
   double human_pass_gain = 3.0;            ///< gain of that V_roth (eq. 10 form) [m^2/s]
   double human_pass_half_angle_rad = 0.6;  ///< "ahead" for human_pass_range_m [rad], in (0, pi/2]
+  /// Beyond the paper: V_roth's side for a HUMAN echo that a believed walker
+  /// track explains (vpf/prediction on; the track's centre in the echo's
+  /// zone, a body radius beyond the echo to within prediction.gate_m) is the
+  /// side behind them (the side they come from) when they walk across the
+  /// robot's heading faster than this [m/s], >= 0, and faster across it than
+  /// along it: the goal's side can send the robot along ahead of someone
+  /// crossing its way. The side is chosen this way when it is chosen; it is
+  /// held as human_rotation_hysteresis says. 0 (the default): the goal's side.
+  double human_side_behind_min_m_s = 0.0;
   /// Beyond the paper: in the human case the obstacle terms still act for
   /// the nearest obstacle when it is small (at most compact_object.max_zones
   /// neighbouring echo zones, not decided HUMAN: a post, or a person the

@@ -808,6 +808,50 @@ TEST(VpfController, PassParamsAreValidated)
   VpfParams params;
   params.field.human_pass_gain = -1.0;
   EXPECT_FALSE(params.validate().empty());
+  for (const double bad : {-0.1, std::numeric_limits<double>::quiet_NaN()})
+  {
+    VpfParams q;
+    q.field.human_side_behind_min_m_s = bad;
+    const std::vector<std::string> e = q.validate();
+    ASSERT_EQ(e.size(), 1u) << bad;
+    EXPECT_NE(e[0].find("human_side_behind_min_m_s"), std::string::npos) << e[0];
+  }
+}
+
+TEST(VpfController, PassesBehindAWalkerCrossingItsWay)
+{
+  // A person ahead-left, 2 m out (the pass term) or 0.4 m (in A0, the human
+  // case; config/vpf.yaml's 1.6 m), the goal to
+  // the right: V_roth takes the goal's side (clockwise round them, to the
+  // right) unless the walker track at their body walks across the heading,
+  // to the right: then behind them, counter-clockwise, to the left.
+  const double bearing = 0.3;
+  auto vRothY = [&](double clearance_m, const Vec2& walker_velocity, double min_m_s, double track_offset_m = 0.0) {
+    VpfParams params;
+    params.prediction.enabled = true;
+    params.field.human_pass_range_m = 2.2;
+    params.field.human_side_behind_min_m_s = min_m_s;
+    params.human_zone.zone.radius_m = 1.6;
+    const double centre_m = robot().radius_m + clearance_m + params.prediction.body_radius_m + track_offset_m;
+    hfr::Perception p = eightZones(0.0);
+    put(p, hfr::ZoneClass::HUMAN, robot().radius_m + clearance_m, bearing);
+    const std::vector<WalkerTrack> walkers{WalkerTrack{centre_m * bearingUnit(bearing), walker_velocity, -INF, INF}};
+    const VpfOutput out = stepWithWalkers(params, walkers, Vec2(5.0, -1.5), p);
+    EXPECT_EQ(out.vpf_case, clearance_m < 1.0 ? VpfCase::HUMAN : VpfCase::ATTRACTION_ONLY);
+    EXPECT_GT(out.terms.v_rot_human.norm(), 0.0);
+    return out.terms.v_rot_human.y();
+  };
+  const Vec2 crossing(0.1, -0.5);
+  for (const double clearance : {2.0, 0.4})
+  {
+    SCOPED_TRACE("clearance " + std::to_string(clearance));
+    EXPECT_LT(vRothY(clearance, crossing, 0.0), 0.0);                 // off: the goal's side
+    EXPECT_GT(vRothY(clearance, crossing, 0.2), 0.0);                 // behind the walker
+    EXPECT_LT(vRothY(clearance, crossing, 0.6), 0.0);                 // slower than the threshold
+    EXPECT_LT(vRothY(clearance, Vec2(-0.6, -0.4), 0.2), 0.0);         // more at the robot than across
+    EXPECT_LT(vRothY(clearance, crossing, 0.2, 1.0), 0.0);            // the track is someone else
+    EXPECT_LT(vRothY(clearance, Vec2(0.1, 0.5), 0.2), 0.0);           // crossing to the left: behind is right
+  }
 }
 
 TEST(VpfController, AStillPersonIsAnObstacleWithAWiderBerth)

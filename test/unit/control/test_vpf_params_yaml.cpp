@@ -27,7 +27,7 @@ vpf:
   goal_tolerance_m: 0.15
   field: {human_gain: 0.9, obstacle_zone: {radius_m: 0.8, half_angle_rad: 2.0}, human_pass_range_m: 2.5,
           human_pass_gain: 2.0, human_pass_half_angle_rad: 0.5, obstacle_ahead_near_human_rad: 0.7,
-          opposite_obstacle_min_rad: 1.2}
+          opposite_obstacle_min_rad: 1.2, human_side_behind_min_m_s: 0.3}
   human_zone: {zone: {radius_m: 0.35}}
   limits: {max_speed_m_s: 0.4, turn_away_from_human: true}
   governor: {enabled: false, human_speed_m_s: 2.0, slide_band_m: 0.2, human_half_angle_rad: 0.5,
@@ -55,6 +55,7 @@ robot: {radius_m: 0.2}
   EXPECT_NEAR(p.field.human_pass_half_angle_rad, 0.5, EQ_TOL);
   EXPECT_NEAR(p.field.obstacle_ahead_near_human_rad, 0.7, EQ_TOL);
   EXPECT_NEAR(p.field.opposite_obstacle_min_rad, 1.2, EQ_TOL);
+  EXPECT_NEAR(p.field.human_side_behind_min_m_s, 0.3, EQ_TOL);
   EXPECT_NEAR(p.human_zone.zone.radius_m, 0.35, EQ_TOL);
   EXPECT_NEAR(p.limits.max_speed_m_s, 0.4, EQ_TOL);
   EXPECT_TRUE(p.limits.turn_away_from_human);
