@@ -232,7 +232,7 @@ private:
   void passTerm(const RobotState& state, const Perception& perception, const Vec2& goal_local, double now_s,
                 VpfTerms& terms);
   /// Which side V_roth should pass @p person on, in [-1, 1] (> 0: counter-
-  /// clockwise): behind a believed walker crossing the line of sight
+  /// clockwise): behind a believed walker crossing the robot's heading
   /// (FieldParams::human_side_behind_min_m_s), else the goal's side.
   double humanSidePreference(const RobotState& state, const Perception& perception, const Detection& person,
                              const Vec2& goal_local, double now_s) const;

@@ -821,10 +821,10 @@ TEST(VpfController, PassParamsAreValidated)
 TEST(VpfController, PassesBehindAWalkerCrossingItsWay)
 {
   // A person ahead-left, 2 m out (the pass term) or 0.4 m (in A0, the human
-  // case; config/vpf.yaml's 1.6 m), the goal to
-  // the right: V_roth takes the goal's side (clockwise round them, to the
-  // right) unless the walker track at their body walks across the heading,
-  // to the right: then behind them, counter-clockwise, to the left.
+  // case; config/vpf.yaml's 1.6 m), the goal to the right: V_roth takes the
+  // goal's side (clockwise round them, to the right) unless the walker track
+  // at their body walks across the heading, to the right: then behind them,
+  // counter-clockwise, to the left.
   const double bearing = 0.3;
   auto vRothY = [&](double clearance_m, const Vec2& walker_velocity, double min_m_s, double track_offset_m = 0.0) {
     VpfParams params;
@@ -845,12 +845,12 @@ TEST(VpfController, PassesBehindAWalkerCrossingItsWay)
   for (const double clearance : {2.0, 0.4})
   {
     SCOPED_TRACE("clearance " + std::to_string(clearance));
-    EXPECT_LT(vRothY(clearance, crossing, 0.0), 0.0);                 // off: the goal's side
-    EXPECT_GT(vRothY(clearance, crossing, 0.2), 0.0);                 // behind the walker
-    EXPECT_LT(vRothY(clearance, crossing, 0.6), 0.0);                 // slower than the threshold
-    EXPECT_LT(vRothY(clearance, Vec2(-0.6, -0.4), 0.2), 0.0);         // more at the robot than across
-    EXPECT_LT(vRothY(clearance, crossing, 0.2, 1.0), 0.0);            // the track is someone else
-    EXPECT_LT(vRothY(clearance, Vec2(0.1, 0.5), 0.2), 0.0);           // crossing to the left: behind is right
+    EXPECT_LT(vRothY(clearance, crossing, 0.0), 0.0);          // off: the goal's side
+    EXPECT_GT(vRothY(clearance, crossing, 0.2), 0.0);          // behind the walker
+    EXPECT_LT(vRothY(clearance, crossing, 0.6), 0.0);          // slower than the threshold
+    EXPECT_LT(vRothY(clearance, Vec2(-0.6, -0.4), 0.2), 0.0);  // more at the robot than across
+    EXPECT_LT(vRothY(clearance, crossing, 0.2, 1.0), 0.0);     // the track is someone else
+    EXPECT_LT(vRothY(clearance, Vec2(0.1, 0.5), 0.2), 0.0);    // crossing to the left: behind is right
   }
 }
 
