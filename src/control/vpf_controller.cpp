@@ -234,9 +234,7 @@ void VpfController::humanTerms(const RobotState& state, const Detection& nearest
   if (!f.sum_human_terms || humans_.size() <= 1)
   {
     const double preference = humanSidePreference(state, perception, nearest, goal_local, now_s);
-    const int side = human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis,
-                                                 f.rotation_side_memory_s, f.rotation_hysteresis,
-                                                 freerSide(perception));
+    const int side = humanSide(preference, perception, now_s);
     t.v_rep_human = repulsiveVelocity(f.human_gain, nearest.clearance_m, nearest.bearing_rad, f.human_decay_m,
                                       f.min_distance_m);  // V_rephuman, eq. 9
     t.v_rot_human = rotationAheadWeight(nearest.bearing_rad) *
@@ -257,9 +255,7 @@ void VpfController::humanTerms(const RobotState& state, const Detection& nearest
   const double preference = (std::fabs(lateral) > MIN_CROWD_PREFERENCE && total > 0.0)
                                 ? -lateral / total
                                 : humanSidePreference(state, perception, h0, goal_local, now_s);
-  const int side = human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis,
-                                               f.rotation_side_memory_s, f.rotation_hysteresis,
-                                               freerSide(perception));
+  const int side = humanSide(preference, perception, now_s);
   for (const Detection& h : humans_)
     t.v_rep_human += repulsiveVelocity(f.human_gain, h.clearance_m, h.bearing_rad, f.human_decay_m,
                                        f.min_distance_m);  // V_rephuman, eq. 9, per person
@@ -302,12 +298,17 @@ void VpfController::passTerm(const RobotState& state, const Perception& percepti
   }
   if (!ahead.valid) return;
   const double preference = humanSidePreference(state, perception, ahead, goal_local, now_s);
-  const int side = human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis,
-                                               f.rotation_side_memory_s, f.rotation_hysteresis,
-                                               freerSide(perception));
+  const int side = humanSide(preference, perception, now_s);
   t.v_rot_human = rotationAheadWeight(ahead.bearing_rad) *
                   rotationalVelocity(f.human_pass_gain, ahead.clearance_m, ahead.bearing_rad, f.human_decay_m,
                                      f.min_distance_m, side);
+}
+
+int VpfController::humanSide(double preference, const Perception& perception, double now_s)
+{
+  const FieldParams& f = params_.field;
+  return human_side_.selectPreferred(now_s, preference, f.human_rotation_hysteresis, f.rotation_side_memory_s,
+                                     f.rotation_hysteresis, freerSide(perception));
 }
 
 double VpfController::humanSidePreference(const RobotState& state, const Perception& perception,

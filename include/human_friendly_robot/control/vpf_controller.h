@@ -231,6 +231,9 @@ private:
   /// V_roth for the nearest person ahead outside A0 (FieldParams::human_pass_range_m).
   void passTerm(const RobotState& state, const Perception& perception, const Vec2& goal_local, double now_s,
                 VpfTerms& terms);
+  /// V_roth's side (the one human_side_ holds), chosen by @p preference
+  /// when it is chosen (FieldParams::human_rotation_hysteresis).
+  int humanSide(double preference, const Perception& perception, double now_s);
   /// Which side V_roth should pass @p person on, in [-1, 1] (> 0: counter-
   /// clockwise): behind a believed walker crossing the robot's heading
   /// (FieldParams::human_side_behind_min_m_s), else the goal's side.
